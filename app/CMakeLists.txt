@@ -1,0 +1,16 @@
+# The executables. egoreach-cli is the stable command-line interface of SPEC section 8.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/egoreach/version.h @ONLY)
+
+add_library(egoreach_cli_commands STATIC
+  cli/argument_list.cpp
+  cli/commands/distort_command.cpp
+)
+add_library(egoreach::cli_commands ALIAS egoreach_cli_commands)
+target_include_directories(egoreach_cli_commands
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(egoreach_cli_commands PUBLIC egoreach::core)
+egoreach_target_warnings(egoreach_cli_commands)
+
+add_executable(egoreach-cli cli/main.cpp)
+target_link_libraries(egoreach-cli PRIVATE egoreach::cli_commands)
+egoreach_target_warnings(egoreach-cli)

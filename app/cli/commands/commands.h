@@ -1,0 +1,13 @@
+#pragma once
+// The egoreach-cli subcommands. Each takes the arguments after its name and returns the
+// process exit status; errors go to standard error, naming what and where.
+
+#include <string>
+#include <vector>
+
+namespace egoreach::cli {
+
+int run_distort_command(const std::vector<std::string>& args);
+int run_retarget_command(const std::vector<std::string>& args);
+
+}  // namespace egoreach::cli

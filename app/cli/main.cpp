@@ -1,0 +1,59 @@
+// egoreach-cli: the command-line interface for scripts, researchers and integration
+// tests (SPEC section 8). Its commands and their outputs are a stable interface.
+
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/commands/commands.h"
+#include "egoreach/version.h"
+
+namespace {
+
+using Command = std::function<int(const std::vector<std::string>&)>;
+
+const std::map<std::string, std::pair<Command, const char*>>& command_table() {
+  using namespace egoreach::cli;
+  static const std::map<std::string, std::pair<Command, const char*>> table = {
+      {"distort", {run_distort_command, "distort a BVH file egocentrically"}},
+      {"retarget", {run_retarget_command, "retarget a BVH file onto another character"}},
+  };
+  return table;
+}
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: egoreach-cli --version | <command> [options]\ncommands:\n");
+  for (const auto& [name, entry] : command_table()) {
+    std::fprintf(out, "  %-18s %s\n", name.c_str(), entry.second);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(true);
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (first == "--version") {
+    std::printf("egoreach %s\n", egoreach::kVersion);
+    return 0;
+  }
+  if (first == "--help" || first == "-h") {
+    print_usage(stdout);
+    return 0;
+  }
+  const auto& table = command_table();
+  const auto it = table.find(first);
+  if (it == table.end()) {
+    std::fprintf(stderr, "egoreach-cli: unknown command '%s'\n", first.c_str());
+    print_usage(stderr);
+    return 2;
+  }
+  return it->second.first(std::vector<std::string>(argv + 2, argv + argc));
+}

@@ -1,0 +1,4 @@
+target_sources(egoreach_core PRIVATE
+  skeleton.cpp
+  pose.cpp
+)

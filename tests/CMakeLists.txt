@@ -1,0 +1,5 @@
+include(EgoReachTesting)
+
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(benchmarks)

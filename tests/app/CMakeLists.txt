@@ -1,0 +1,1 @@
+# Tests of the egoreach-cli commands (label app).

@@ -1,0 +1,1 @@
+egoreach_add_test(test_pose SOURCES test_pose.cpp LIBRARIES egoreach::core LABEL core)
