@@ -3,7 +3,12 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/egoreach/versi
 
 add_library(egoreach_cli_commands STATIC
   cli/argument_list.cpp
+  cli/json_writer.cpp
+  cli/commands/motion_options.cpp
   cli/commands/distort_command.cpp
+  cli/commands/retarget_command.cpp
+  cli/commands/staircase_command.cpp
+  cli/commands/calibration_study_command.cpp
 )
 add_library(egoreach::cli_commands ALIAS egoreach_cli_commands)
 target_include_directories(egoreach_cli_commands

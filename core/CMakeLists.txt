@@ -13,6 +13,6 @@ target_compile_definitions(egoreach_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 set_target_properties(egoreach_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 egoreach_target_warnings(egoreach_core)
 
-foreach(area skeleton motion body egocentric distortion ik filter pipeline calibration)
+foreach(area skeleton motion body egocentric distortion ik filter pipeline retarget calibration)
   add_subdirectory(src/${area})
 endforeach()

@@ -23,10 +23,12 @@ Result<ArgumentList> ArgumentList::parse(std::string_view command,
       name = name.substr(0, eq);
     }
     if (spec.flags.contains(name)) {
-      if (inline_value) return make_error("option --" + name + " of " + list.command_ + " takes no value");
+      if (inline_value)
+        return make_error("option --" + name + " of " + list.command_ + " takes no value");
       list.flags_.insert(name);
     } else if (spec.valued.contains(name)) {
-      if (list.has(name)) return make_error("option --" + name + " of " + list.command_ + " given twice");
+      if (list.has(name))
+        return make_error("option --" + name + " of " + list.command_ + " given twice");
       if (inline_value) {
         list.values_.emplace_back(name, *inline_value);
       } else if (i + 1 < args.size()) {
@@ -42,23 +44,27 @@ Result<ArgumentList> ArgumentList::parse(std::string_view command,
 }
 
 bool ArgumentList::has(std::string_view name) const {
-  if (flags_.contains(name)) return true;
+  if (flags_.contains(name))
+    return true;
   for (const auto& [key, value] : values_) {
-    if (key == name) return true;
+    if (key == name)
+      return true;
   }
   return false;
 }
 
 std::optional<std::string> ArgumentList::value(std::string_view name) const {
   for (const auto& [key, value] : values_) {
-    if (key == name) return value;
+    if (key == name)
+      return value;
   }
   return std::nullopt;
 }
 
 Result<double> ArgumentList::number(std::string_view name) const {
   const auto text = value(name);
-  if (!text) return make_error("missing option --" + std::string(name) + " for " + command_);
+  if (!text)
+    return make_error("missing option --" + std::string(name) + " for " + command_);
   double parsed = 0.0;
   const char* end = text->data() + text->size();
   const auto [ptr, ec] = std::from_chars(text->data(), end, parsed);
@@ -71,7 +77,8 @@ Result<double> ArgumentList::number(std::string_view name) const {
 
 Result<int> ArgumentList::integer(std::string_view name) const {
   const auto text = value(name);
-  if (!text) return make_error("missing option --" + std::string(name) + " for " + command_);
+  if (!text)
+    return make_error("missing option --" + std::string(name) + " for " + command_);
   int parsed = 0;
   const char* end = text->data() + text->size();
   const auto [ptr, ec] = std::from_chars(text->data(), end, parsed);

@@ -20,6 +20,9 @@ const std::map<std::string, std::pair<Command, const char*>>& command_table() {
   static const std::map<std::string, std::pair<Command, const char*>> table = {
       {"distort", {run_distort_command, "distort a BVH file egocentrically"}},
       {"retarget", {run_retarget_command, "retarget a BVH file onto another character"}},
+      {"staircase", {run_staircase_command, "run one JND staircase over stdin/stdout"}},
+      {"calibration-study",
+       {run_calibration_study_command, "compare JND estimators on simulated patients"}},
   };
   return table;
 }

@@ -1,1 +1,5 @@
 # Tests of the egoreach-cli commands (label app).
+egoreach_add_test(test_cli_staircase SOURCES test_cli_staircase.cpp LABEL app)
+add_dependencies(test_cli_staircase egoreach-cli)
+egoreach_add_test(test_cli_motion SOURCES test_cli_motion.cpp LIBRARIES egoreach::core LABEL app)
+add_dependencies(test_cli_motion egoreach-cli)

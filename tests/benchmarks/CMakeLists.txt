@@ -9,3 +9,5 @@ function(egoreach_add_benchmark name)
   target_compile_definitions(${name} PRIVATE EGOREACH_MOCAP_DIR="${EGOREACH_MOCAP_DIR}")
   egoreach_target_warnings(${name})
 endfunction()
+
+egoreach_add_benchmark(bench_motion_pipeline core/bench_motion_pipeline.cpp)

@@ -9,5 +9,7 @@ namespace egoreach::cli {
 
 int run_distort_command(const std::vector<std::string>& args);
 int run_retarget_command(const std::vector<std::string>& args);
+int run_staircase_command(const std::vector<std::string>& args);
+int run_calibration_study_command(const std::vector<std::string>& args);
 
 }  // namespace egoreach::cli

@@ -1,1 +1,8 @@
-# Sources of core/body.
+target_sources(egoreach_core PRIVATE
+  body_builder.cpp
+  body_calibration.cpp
+  body_model.cpp
+  body_state.cpp
+  closest_point.cpp
+  surface_landmarks.cpp
+)

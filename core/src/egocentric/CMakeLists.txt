@@ -1,1 +1,1 @@
-# Sources of core/egocentric.
+target_sources(egoreach_core PRIVATE egocentric_coordinates.cpp)

@@ -1,1 +1,1 @@
-# Sources of core/pipeline.
+target_sources(egoreach_core PRIVATE motion_pipeline.cpp)

@@ -1,4 +1,5 @@
 target_sources(egoreach_core PRIVATE
   skeleton.cpp
   pose.cpp
+  humanoid.cpp
 )

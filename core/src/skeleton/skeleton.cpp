@@ -21,14 +21,16 @@ void Skeleton::set_end_site(JointIndex joint, glm::vec3 offset_m) {
 
 JointIndex Skeleton::find(std::string_view name) const {
   for (JointIndex i = 0; i < joint_count(); ++i) {
-    if (names_[i] == name) return i;
+    if (names_[i] == name)
+      return i;
   }
   return kNoJoint;
 }
 
 bool Skeleton::is_ancestor_or_self(JointIndex ancestor, JointIndex joint) const {
   for (JointIndex j = joint; j != kNoJoint; j = parents_[j]) {
-    if (j == ancestor) return true;
+    if (j == ancestor)
+      return true;
   }
   return false;
 }

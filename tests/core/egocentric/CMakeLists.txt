@@ -1,1 +1,1 @@
-# Tests of core/egocentric (label core).
+egoreach_add_test(test_egocentric_coordinates SOURCES test_egocentric_coordinates.cpp LIBRARIES egoreach::core LABEL core)

@@ -1,1 +1,1 @@
-# Tests of core/pipeline (label core).
+egoreach_add_test(test_motion_pipeline SOURCES test_motion_pipeline.cpp LIBRARIES egoreach::core LABEL core)

@@ -26,7 +26,9 @@ class Skeleton {
   const std::string& name(JointIndex joint) const { return names_[joint]; }
   JointIndex parent(JointIndex joint) const { return parents_[joint]; }
   glm::vec3 rest_offset_m(JointIndex joint) const { return rest_offsets_m_[joint]; }
-  void set_rest_offset_m(JointIndex joint, glm::vec3 offset_m) { rest_offsets_m_[joint] = offset_m; }
+  void set_rest_offset_m(JointIndex joint, glm::vec3 offset_m) {
+    rest_offsets_m_[joint] = offset_m;
+  }
   const std::optional<glm::vec3>& end_site_m(JointIndex joint) const { return end_sites_m_[joint]; }
 
   // Exact, case-sensitive name lookup; kNoJoint when absent.

@@ -1,0 +1,131 @@
+#include "cli/commands/motion_options.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+namespace egoreach::cli {
+namespace {
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+}  // namespace
+
+Result<Distortion> distortion_from_options(const ArgumentList& args, bool gain_required,
+                                           std::vector<std::string>& warnings) {
+  const bool has_gain = args.has("gain-db");
+  const bool has_function = args.has("function");
+  if (has_gain && has_function) {
+    return make_error("give either --gain-db or --function, not both");
+  }
+  if (has_gain) {
+    auto gain = args.number("gain-db");
+    if (!gain)
+      return Error{gain.error()};
+    return Distortion::linear_gain(gain.value());
+  }
+  if (!has_function) {
+    if (gain_required) {
+      return make_error(
+          "missing distortion: give --gain-db G or --function exponential|cosine "
+          "--strength S --action-range M");
+    }
+    return Distortion::identity();
+  }
+  const std::string function = lower(*args.value("function"));
+  auto strength = args.number("strength");
+  if (!strength)
+    return Error{strength.error()};
+  auto range = args.number("action-range");
+  if (!range)
+    return Error{range.error()};
+  if (function == "exponential")
+    return Distortion::exponential(strength.value(), range.value());
+  if (function == "cosine") {
+    const std::string warning = cosine_backward_warning(strength.value(), range.value());
+    if (!warning.empty())
+      warnings.push_back(warning);
+    return Distortion::cosine(strength.value(), range.value());
+  }
+  return make_error("--function must be exponential or cosine, got '" + function + "'");
+}
+
+Result<std::array<bool, kEffectorCount>> effectors_from_options(const ArgumentList& args) {
+  std::array<bool, kEffectorCount> chosen = {true, true, false, false};
+  const auto list = args.value("effectors");
+  if (!list)
+    return chosen;
+  chosen = {false, false, false, false};
+  std::stringstream stream(*list);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const std::string name = lower(item);
+    if (name == "all") {
+      chosen = {true, true, true, true};
+    } else if (name == "hands") {
+      chosen[0] = chosen[1] = true;
+    } else if (name == "feet") {
+      chosen[2] = chosen[3] = true;
+    } else {
+      bool found = false;
+      for (int e = 0; e < kEffectorCount; ++e) {
+        if (lower(effector_name(kAllEffectors[e])) == name)
+          chosen[e] = found = true;
+      }
+      if (!found) {
+        return make_error("--effectors: unknown effector '" + item +
+                          "' (LeftHand, RightHand, LeftFoot, RightFoot, hands, feet, all)");
+      }
+    }
+  }
+  return chosen;
+}
+
+Result<BvhReadOptions> bvh_options(const ArgumentList& args) {
+  BvhReadOptions options;
+  const auto units = args.value("units");
+  if (!units || *units == "auto")
+    return options;
+  if (*units == "cm") {
+    options.unit = LengthUnit::kCentimetres;
+  } else if (*units == "m") {
+    options.unit = LengthUnit::kMetres;
+  } else {
+    return make_error("--units must be auto, cm or m, got '" + *units + "'");
+  }
+  return options;
+}
+
+Result<BodyModel> load_body(const BvhMotion& motion,
+                            const std::optional<std::string>& calibration_path) {
+  const Pose first = motion.pose_at(0);
+  if (!calibration_path)
+    return build_body_from_proportions(motion.skeleton, first);
+  auto calibration = read_body_calibration_file(*calibration_path);
+  if (!calibration)
+    return Error{calibration.error()};
+  auto body = build_body_from_calibration(motion.skeleton, first, calibration.value());
+  if (!body)
+    return make_error(*calibration_path + ": " + body.error());
+  return body;
+}
+
+std::string describe_distortion(const Distortion& distortion) {
+  switch (distortion.kind) {
+    case DistortionKind::kLinearGain:
+      return "linear gain " + format_gain(distortion.gain_db);
+    case DistortionKind::kExponential:
+      return "exponential, strength " + std::to_string(distortion.strength) + ", action range " +
+             std::to_string(distortion.action_range_m) + " m";
+    case DistortionKind::kCosine:
+      return "cosine, strength " + std::to_string(distortion.strength) + " m, action range " +
+             std::to_string(distortion.action_range_m) + " m";
+  }
+  return "?";
+}
+
+}  // namespace egoreach::cli

@@ -1,0 +1,32 @@
+#pragma once
+// Options shared by the motion commands (distort, retarget): the distortion, the
+// effectors, the units of the input files and the body of a skeleton.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cli/argument_list.h"
+#include "egoreach/core/body/body_builder.h"
+#include "egoreach/core/distortion/distortion.h"
+#include "egoreach/core/motion/bvh.h"
+
+namespace egoreach::cli {
+
+// --gain-db G | --function exponential|cosine --strength S --action-range M. `warnings`
+// receives advice for the user (a backward-moving cosine strength).
+Result<Distortion> distortion_from_options(const ArgumentList& args, bool gain_required,
+                                           std::vector<std::string>& warnings);
+// --effectors LeftHand,RightHand,... (case-insensitive; "hands", "feet", "all"); both
+// hands by default.
+Result<std::array<bool, kEffectorCount>> effectors_from_options(const ArgumentList& args);
+// --units auto|cm|m.
+Result<BvhReadOptions> bvh_options(const ArgumentList& args);
+// The body of `motion`'s skeleton: from the calibration file when given, otherwise from
+// the skeleton's proportions, both in the motion's first frame.
+Result<BodyModel> load_body(const BvhMotion& motion,
+                            const std::optional<std::string>& calibration_path);
+
+std::string describe_distortion(const Distortion& distortion);
+
+}  // namespace egoreach::cli

@@ -1,0 +1,67 @@
+#pragma once
+// Egocentric encoding and decoding of an end effector's goal against the body surface
+// (SPEC section 3; Molla, Galvan Debarba & Boulic 2018, with the thesis's changes):
+//
+//   encode:  for each body element i (not of the effector's own limb), x_i = the element's
+//            point nearest to the effector's surface, v_i = effector surface point - x_i,
+//            stored in the element's local frame with x_i's local parameters;
+//            lambda_i = 1 / max(|v_i|, eps)^k * max(cos(alpha_i), eps), normalised to sum 1;
+//   decode:  p' = sum_i lambda_i (x'_i + D(v'_i) + the effector's own offsets), on the same
+//            body or another one (x'_i rebuilt from the local parameters).
+//
+// The effector's goal p is its palm centre (ankle for a foot); |v_i| is the gap between the
+// effector's own capsule and element i, so a touch is v_i = 0 and no distortion moves it.
+// A negative gap (penetration) is kept undistorted. All positions are world-frame metres.
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "egoreach/core/body/body_model.h"
+#include "egoreach/core/body/body_state.h"
+#include "egoreach/core/distortion/distortion.h"
+
+namespace egoreach {
+
+struct EgocentricParams {
+  float proximity_exponent = 2.0f;  // k: 1 is Molla's original, 2 the thesis's (section 3.2)
+  float proximity_epsilon_m = 1e-3f;
+  float orthogonality_epsilon = 1e-2f;
+  // Scale |v_i| by the kinematic path from element i to the effector (Molla's tau), for
+  // decoding on a body of other proportions. Needless (and skipped) on the same body.
+  bool normalise_by_path = false;
+};
+
+// One element's share of an effector's goal.
+struct ElementCoordinate {
+  int element;                // index into the body's elements
+  glm::vec3 surface_param;    // triangle: barycentric (a, b, c); capsule: (t along axis, 0, 0)
+  glm::vec3 normal_local;     // capsule only: outward normal at x_i, in the capsule's frame
+  glm::vec3 direction_local;  // unit direction of v_i in the element's frame
+  float gap_m;                // signed |v_i|: the effector surface's distance to x_i
+  float effector_param;       // where along the effector's axis its nearest point lies
+  float weight;               // lambda_i, normalised
+  float path_length_m;        // tau_i (1 when not normalising)
+};
+
+struct EgocentricCoordinates {
+  Effector effector = Effector::kRightHand;
+  std::vector<ElementCoordinate> elements;  // sized once, reused every frame
+  float nearest_gap_m = 0.0f;               // the smallest gap: < ~1 cm is a self-contact
+  int nearest_element = -1;
+};
+
+// Reserves room for every element of the body, so that encode() never allocates.
+void reserve_coordinates(const BodyModel& body, EgocentricCoordinates& out);
+
+// Encodes the effector's current goal (from `state`) against the body in the same pose.
+void encode_effector(const BodyModel& body, const BodyState& state, Effector effector,
+                     const EgocentricParams& params, EgocentricCoordinates& out);
+
+// Decodes on `body` in `state` (the same body, or another with the same landmarks), with
+// distortion D applied to every gap. Returns the effector's goal (palm centre / ankle).
+glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
+                          const EgocentricCoordinates& coordinates, const Distortion& distortion,
+                          const EgocentricParams& params);
+
+}  // namespace egoreach

@@ -1,0 +1,142 @@
+#include "egoreach/core/body/body_calibration.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace egoreach {
+namespace {
+
+std::string where(std::string_view source, int line) {
+  return std::string(source) + ":" + std::to_string(line);
+}
+
+Result<std::vector<double>> parse_numbers(std::string_view line, std::string_view source,
+                                          int line_number) {
+  std::vector<double> numbers;
+  std::size_t pos = 0;
+  while (pos < line.size()) {
+    while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r'))
+      ++pos;
+    if (pos >= line.size())
+      break;
+    std::size_t end = line.find(',', pos);
+    if (end == std::string_view::npos)
+      end = line.size();
+    std::string_view field = line.substr(pos, end - pos);
+    while (!field.empty() &&
+           (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
+      field.remove_suffix(1);
+    }
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || ec != std::errc() || ptr != field.data() + field.size() ||
+        !std::isfinite(value)) {
+      return make_error(where(source, line_number) + ": '" + std::string(field) +
+                        "' is not a number");
+    }
+    numbers.push_back(value);
+    pos = end + 1;
+  }
+  return numbers;
+}
+
+}  // namespace
+
+Result<BodyCalibration> parse_body_calibration(std::string_view text, std::string_view source,
+                                               LengthUnit unit) {
+  std::vector<std::vector<double>> rows;
+  int line_number = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos)
+      end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    ++line_number;
+    pos = end + 1;
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) {
+      if (end == text.size())
+        break;
+      return make_error(where(source, line_number) + ": empty line inside the calibration");
+    }
+    auto numbers = parse_numbers(line, source, line_number);
+    if (!numbers)
+      return Error{numbers.error()};
+    rows.push_back(std::move(numbers).value());
+  }
+  if (rows.size() != kLandmarkCount && rows.size() != kLandmarkCount + 1) {
+    return make_error(std::string(source) + ": expected " + std::to_string(kLandmarkCount) +
+                      " landmark lines (optionally a hips line), found " +
+                      std::to_string(rows.size()));
+  }
+
+  BodyCalibration calibration;
+  const bool joint_relative = rows[0].size() == 16;
+  calibration.format =
+      joint_relative ? BodyCalibration::Format::kJointRelative : BodyCalibration::Format::kWorld;
+  const std::size_t point_width = joint_relative ? 16 : 3;
+  if (joint_relative && rows.size() != kLandmarkCount) {
+    return make_error(where(source, kLandmarkCount + 1) +
+                      ": a joint-relative calibration has no hips line");
+  }
+
+  double largest = 0.0;
+  for (const auto& row : rows) {
+    for (double v : row)
+      largest = std::max(largest, std::abs(v));
+  }
+  double to_m = 1.0;
+  if (unit == LengthUnit::kCentimetres || (unit == LengthUnit::kAuto && largest > 3.0))
+    to_m = 0.01;
+
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    const Landmark& landmark = landmarks()[i];
+    const auto& row = rows[i];
+    const int line = i + 1;
+    if (landmark.kind == LandmarkKind::kLimbRadius) {
+      if (row.size() != 1) {
+        return make_error(where(source, line) + ": " + std::string(landmark.name) +
+                          " is a limb radius: expected 1 number, found " +
+                          std::to_string(row.size()));
+      }
+      if (!(row[0] > 0.0)) {
+        return make_error(where(source, line) + ": radius of " + std::string(landmark.name) +
+                          " must be positive");
+      }
+      calibration.radii_m[i] = static_cast<float>(row[0] * to_m);
+      continue;
+    }
+    if (row.size() != point_width) {
+      return make_error(where(source, line) + ": " + std::string(landmark.name) +
+                        " is a surface point: expected " + std::to_string(point_width) +
+                        " numbers, found " + std::to_string(row.size()));
+    }
+    // Joint-relative lines are row-major 4x4 transforms: the translation is the last column.
+    const glm::dvec3 position =
+        joint_relative ? glm::dvec3(row[3], row[7], row[11]) : glm::dvec3(row[0], row[1], row[2]);
+    calibration.positions_m[i] = glm::vec3(position * to_m);
+  }
+  if (rows.size() == kLandmarkCount + 1) {
+    const auto& row = rows.back();
+    if (row.size() != 3) {
+      return make_error(where(source, kLandmarkCount + 1) +
+                        ": the hips line needs 3 numbers, found " + std::to_string(row.size()));
+    }
+    calibration.hips_position_m = glm::vec3(glm::dvec3(row[0], row[1], row[2]) * to_m);
+  }
+  return calibration;
+}
+
+Result<BodyCalibration> read_body_calibration_file(const std::string& path, LengthUnit unit) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file)
+    return make_error(path + ": cannot open the body calibration file");
+  std::ostringstream content;
+  content << file.rdbuf();
+  return parse_body_calibration(content.str(), path, unit);
+}
+
+}  // namespace egoreach

@@ -1,0 +1,171 @@
+// Bodies built from the two real calibrations of ../shared/mocap and from proportions.
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+
+#include "../support/mocap_fixtures.h"
+#include "egoreach/core/body/body_state.h"
+
+using namespace egoreach;
+using namespace egoreach::test;
+
+class TestBodyModel : public QObject {
+  Q_OBJECT
+ private slots:
+  void parses_joint_relative_calibration();
+  void parses_world_calibration();
+  void malformed_calibrations_name_the_line();
+  void calibrated_source_body_is_plausible();
+  void triangles_face_outwards();
+  void proportions_body_is_close_to_the_calibration();
+  void effectors_skip_their_own_limb();
+};
+
+namespace {
+int point(const BodyModel& body, const char* name) {
+  for (std::size_t i = 0; i < body.points.size(); ++i) {
+    if (body.points[i].name == name)
+      return static_cast<int>(i);
+  }
+  qFatal("no landmark %s", name);
+}
+}  // namespace
+
+void TestBodyModel::parses_joint_relative_calibration() {
+  EGOREACH_REQUIRE_MOCAP();
+  auto calibration = read_body_calibration_file(mocap_path("source_surface.csv"));
+  QVERIFY2(calibration.ok(), calibration.ok() ? "" : calibration.error().c_str());
+  QCOMPARE(calibration.value().format, BodyCalibration::Format::kJointRelative);
+  // Line 1 (chestRight): translation column 4, 8, 12 of the row-major matrix, in cm.
+  const glm::vec3 chest_right = calibration.value().positions_m[0];
+  QVERIFY(glm::distance(chest_right, glm::vec3(-0.12260873f, 0.01925676f, 0.11962351f)) < 1e-6f);
+  // Line 7 (thighRight) is a radius: 8.903527 cm.
+  QVERIFY(std::abs(calibration.value().radii_m[6] - 0.08903527f) < 1e-7f);
+}
+
+void TestBodyModel::parses_world_calibration() {
+  EGOREACH_REQUIRE_MOCAP();
+  auto calibration = read_body_calibration_file(mocap_path("target_surface.csv"));
+  QVERIFY2(calibration.ok(), calibration.ok() ? "" : calibration.error().c_str());
+  QCOMPARE(calibration.value().format, BodyCalibration::Format::kWorld);
+  QVERIFY(glm::distance(calibration.value().positions_m[0],
+                        glm::vec3(-0.08673f, 1.19886f, 0.01246f)) < 1e-6f);
+  QVERIFY(calibration.value().hips_position_m.has_value());
+  QVERIFY(glm::distance(*calibration.value().hips_position_m,
+                        glm::vec3(0.0f, 0.80459f, -0.03355f)) < 1e-6f);
+}
+
+void TestBodyModel::malformed_calibrations_name_the_line() {
+  std::string good;
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    good += landmarks()[i].kind == LandmarkKind::kLimbRadius ? "0.04\n" : "0.1, 1.2, 0.0\n";
+  }
+  QVERIFY(parse_body_calibration(good, "good.csv").ok());
+
+  std::string bad_number = good;
+  bad_number.replace(bad_number.find("0.1, 1.2"), 3, "abc");
+  auto r1 = parse_body_calibration(bad_number, "bad.csv");
+  QVERIFY(!r1.ok());
+  QVERIFY2(QString::fromStdString(r1.error()).contains("bad.csv:1"), r1.error().c_str());
+
+  // Line 7 (thighRight) must be a radius, not a point.
+  std::string wrong_width;
+  for (int i = 0; i < kLandmarkCount; ++i)
+    wrong_width +=
+        i == 6 ? "1, 2, 3\n"
+               : (landmarks()[i].kind == LandmarkKind::kLimbRadius ? "0.04\n" : "0.1, 1.2, 0.0\n");
+  auto r2 = parse_body_calibration(wrong_width, "w.csv");
+  QVERIFY(!r2.ok());
+  QVERIFY2(QString::fromStdString(r2.error()).contains("w.csv:7"), r2.error().c_str());
+  QVERIFY(QString::fromStdString(r2.error()).contains("thighRight"));
+
+  auto r3 = parse_body_calibration("0.1, 0.2, 0.3\n", "short.csv");
+  QVERIFY(!r3.ok());
+  QVERIFY(QString::fromStdString(r3.error()).contains("expected 31"));
+
+  std::string negative = good;
+  negative.replace(negative.find("0.04"), 4, "-0.04");
+  QVERIFY(!parse_body_calibration(negative, "n.csv").ok());
+}
+
+void TestBodyModel::calibrated_source_body_is_plausible() {
+  EGOREACH_REQUIRE_MOCAP();
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
+  QCOMPARE(body.triangles.size(), std::size_t(37));
+  QCOMPARE(body.capsules.size(), std::size_t(8));
+  std::vector<RigidTransform> global(motion.skeleton.joint_count());
+  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  BodyState state(body);
+  state.update(body, global);
+  const glm::vec3 head = global[body.humanoid[HumanoidJoint::kHead]].translation_m;
+  const glm::vec3 mouth = state.point_pos_world_m[point(body, "mouth")];
+  const glm::vec3 back = state.point_pos_world_m[point(body, "backHead")];
+  // The face is 5-15 cm from the head joint, the back of the head behind the mouth.
+  QVERIFY(glm::distance(head, mouth) > 0.05f && glm::distance(head, mouth) < 0.15f);
+  QVERIFY(glm::distance(mouth, back) > 0.12f && glm::distance(mouth, back) < 0.30f);
+}
+
+void TestBodyModel::triangles_face_outwards() {
+  EGOREACH_REQUIRE_MOCAP();
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
+  std::vector<RigidTransform> global(motion.skeleton.joint_count());
+  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  BodyState state(body);
+  state.update(body, global);
+  const glm::vec3 head = global[body.humanoid[HumanoidJoint::kHead]].translation_m;
+  const glm::vec3 mouth = state.point_pos_world_m[point(body, "mouth")];
+  // Every face triangle touching the mouth has its normal pointing away from the head
+  // joint (an independent notion of "inside" from the builder's centroid rule).
+  int checked = 0;
+  for (std::size_t t = 0; t < body.triangles.size(); ++t) {
+    const auto& idx = body.triangles[t].points;
+    if (idx[0] != point(body, "mouth") && idx[1] != point(body, "mouth") &&
+        idx[2] != point(body, "mouth"))
+      continue;
+    const glm::vec3 normal = state.triangle_frames[t][2];
+    QVERIFY(glm::dot(normal, mouth - head) > 0.0f);
+    ++checked;
+  }
+  QVERIFY(checked >= 4);
+}
+
+void TestBodyModel::proportions_body_is_close_to_the_calibration() {
+  EGOREACH_REQUIRE_MOCAP();
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel calibrated = load_calibrated_body(motion, "source_surface.csv");
+  auto estimated = build_body_from_proportions(motion.skeleton, motion.pose_at(0));
+  QVERIFY2(estimated.ok(), estimated.ok() ? "" : estimated.error().c_str());
+  std::vector<RigidTransform> global(motion.skeleton.joint_count());
+  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  BodyState a(calibrated), b(estimated.value());
+  a.update(calibrated, global);
+  b.update(estimated.value(), global);
+  // Anthropometric ratios are no calibration: each landmark within 10 cm, on average 6 cm.
+  double sum = 0.0;
+  for (std::size_t i = 0; i < calibrated.points.size(); ++i) {
+    const float d = glm::distance(a.point_pos_world_m[i], b.point_pos_world_m[i]);
+    QVERIFY2(d < 0.10f,
+             qPrintable(QString("%1 is %2 m off").arg(calibrated.points[i].name.c_str()).arg(d)));
+    sum += d;
+  }
+  QVERIFY(sum / static_cast<double>(calibrated.points.size()) < 0.06);
+}
+
+void TestBodyModel::effectors_skip_their_own_limb() {
+  EGOREACH_REQUIRE_MOCAP();
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
+  const EffectorShape& right_hand = body.effector(Effector::kRightHand);
+  QCOMPARE(int(right_hand.elements.size()), body.element_count() - 2);
+  for (int element : right_hand.elements) {
+    if (body.is_triangle(element))
+      continue;
+    const HumanoidJoint role = body.element_role(element);
+    QVERIFY(role != HumanoidJoint::kRightUpperArm && role != HumanoidJoint::kRightLowerArm);
+  }
+}
+
+QTEST_APPLESS_MAIN(TestBodyModel)
+#include "test_body_model.moc"

@@ -1,0 +1,217 @@
+// The per-frame pipeline on the real recording: identity at 0 dB, bone lengths, contacts
+// kept under gain, +3 dB about doubling the gap away from the body, no allocation.
+#include <QtTest>
+
+#include <algorithm>
+#include <atomic>
+#include <new>
+
+#include <glm/geometric.hpp>
+
+#include "../support/mocap_fixtures.h"
+#include "egoreach/core/pipeline/motion_pipeline.h"
+
+using namespace egoreach;
+using namespace egoreach::test;
+
+// Counts heap allocations, to check the steady state allocates nothing.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1))
+    return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+class TestMotionPipeline : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void zero_db_reproduces_the_recording();
+  void bone_lengths_never_change();
+  void contacts_stay_contacts_under_gain();
+  void three_db_about_doubles_the_gap_away_from_the_body();
+  void steady_state_allocates_nothing();
+
+ private:
+  std::optional<BvhMotion> motion_;
+  std::optional<BodyModel> body_;
+};
+
+namespace {
+
+std::vector<RigidTransform> fk(const Skeleton& skeleton, const Pose& pose) {
+  std::vector<RigidTransform> global(skeleton.joint_count());
+  compute_global_transforms(skeleton, pose, global);
+  return global;
+}
+
+float nearest_gap(const BodyModel& body, std::span<const RigidTransform> global, Effector e) {
+  BodyState state(body);
+  state.update(body, global);
+  EgocentricCoordinates c;
+  encode_effector(body, state, e, {}, c);
+  return c.nearest_gap_m;
+}
+
+}  // namespace
+
+void TestMotionPipeline::initTestCase() {
+  if (!mocap_available())
+    return;
+  motion_ = load_motion("source_animation-boca.bvh");
+  body_ = load_calibrated_body(*motion_, "source_surface.csv");
+}
+
+void TestMotionPipeline::zero_db_reproduces_the_recording() {
+  EGOREACH_REQUIRE_MOCAP();
+  PipelineSettings settings;
+  settings.distorted = {true, true, true, true};
+  MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+  Pose tracked = motion_->pose_at(0), avatar = tracked;
+  float worst = 0.0f;
+  for (int f = 0; f < motion_->frame_count; ++f) {
+    motion_->pose_at(f, tracked);
+    pipeline.run(tracked, f * motion_->frame_time_s, avatar);
+    const auto a = fk(motion_->skeleton, tracked), b = fk(motion_->skeleton, avatar);
+    for (std::size_t j = 0; j < a.size(); ++j)
+      worst = std::max(worst, glm::distance(a[j].translation_m, b[j].translation_m));
+  }
+  QVERIFY2(worst < 1e-4f, qPrintable(QString("worst joint error %1 m").arg(worst)));
+}
+
+void TestMotionPipeline::bone_lengths_never_change() {
+  EGOREACH_REQUIRE_MOCAP();
+  for (const double gain_db : {-6.0, 6.0}) {
+    PipelineSettings settings;
+    settings.distortion = Distortion::linear_gain(gain_db);
+    settings.distorted = {true, true, true, true};
+    MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+    Pose tracked = motion_->pose_at(0), avatar = tracked;
+    for (int f = 0; f < motion_->frame_count; f += 7) {
+      motion_->pose_at(f, tracked);
+      pipeline.run(tracked, f * motion_->frame_time_s, avatar);
+      const auto a = fk(motion_->skeleton, tracked), b = fk(motion_->skeleton, avatar);
+      for (JointIndex j = 1; j < motion_->skeleton.joint_count(); ++j) {
+        const JointIndex p = motion_->skeleton.parent(j);
+        const float before = glm::distance(a[j].translation_m, a[p].translation_m);
+        const float after = glm::distance(b[j].translation_m, b[p].translation_m);
+        QVERIFY2(std::abs(before - after) < 1e-5f,
+                 qPrintable(QString("frame %1 joint %2").arg(f).arg(j)));
+      }
+    }
+  }
+}
+
+void TestMotionPipeline::contacts_stay_contacts_under_gain() {
+  EGOREACH_REQUIRE_MOCAP();
+  // In this recording the signer's hand hovers in front of the mouth (closest gap ~4 cm
+  // between the hand's capsule and the face mesh), so true touches are made from its real
+  // frames: the limb IK brings the wrist onto the face along the hand's gap direction.
+  // A contact is a gap under 3 mm; under +-6 dB (x4, x0.25) it must stay under 3 mm.
+  const Effector hand = Effector::kRightHand;
+  const EffectorShape& shape = body_->effector(hand);
+  Pose tracked = motion_->pose_at(0);
+  int contacts = 0;
+  for (int f = 0; f < motion_->frame_count; f += 3) {
+    motion_->pose_at(f, tracked);
+    auto global = fk(motion_->skeleton, tracked);
+    BodyState state(*body_);
+    state.update(*body_, global);
+    EgocentricCoordinates c;
+    encode_effector(*body_, state, hand, {}, c);
+    if (c.nearest_gap_m > 0.06f || !body_->is_triangle(c.nearest_element) ||
+        body_->element_role(c.nearest_element) != HumanoidJoint::kHead) {
+      continue;
+    }
+    const ElementCoordinate* nearest = nullptr;
+    for (const auto& e : c.elements)
+      nearest = e.element == c.nearest_element ? &e : nearest;
+    const glm::vec3 direction = state.triangle_frames[nearest->element] * nearest->direction_local;
+    LimbIkSolver solver;
+    const LimbLengths lengths =
+        measure_limb(global, {shape.limb_root, shape.limb_mid, shape.joint});
+    LimbIkGoal goal{global[shape.limb_root].translation_m, lengths.upper_m, lengths.lower_m,
+                    global[shape.joint].translation_m - direction * nearest->gap_m,
+                    global[shape.limb_mid].translation_m};
+    const LimbIkSolution solution = solver.solve(goal);
+    if (!solution.reached)
+      continue;
+    apply_limb_solution(motion_->skeleton, {shape.limb_root, shape.limb_mid, shape.joint}, solution,
+                        global[shape.joint].rotation, tracked, global);
+    global = fk(motion_->skeleton, tracked);
+    const float touching_gap = nearest_gap(*body_, global, hand);
+    if (std::abs(touching_gap) > 3e-3f)
+      continue;  // the IK could not make this one a touch
+    ++contacts;
+    for (const double gain_db : {-6.0, 6.0}) {
+      PipelineSettings settings;
+      settings.distortion = Distortion::linear_gain(gain_db);
+      MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+      Pose avatar = tracked;
+      pipeline.run(tracked, 0.0, avatar);
+      const float gap = nearest_gap(*body_, fk(motion_->skeleton, avatar), hand);
+      QVERIFY2(std::abs(gap) < 3e-3f,
+               qPrintable(QString("frame %1 at %2 dB: gap %3 m").arg(f).arg(gain_db).arg(gap)));
+    }
+  }
+  QVERIFY2(contacts >= 20, qPrintable(QString("only %1 contact frames").arg(contacts)));
+}
+
+void TestMotionPipeline::three_db_about_doubles_the_gap_away_from_the_body() {
+  EGOREACH_REQUIRE_MOCAP();
+  // Away from the body (gap > 10 cm) and inside the reach fade (weight 1), +3 dB (x1.995)
+  // multiplies every element's gap; the decoded goal is their weighted blend, whose
+  // directions disagree, so the nearest gap grows by less than x2 and the ratio is only
+  // "about" 2: we accept a median ratio in [1.5, 2.1] and no frame outside [1.0, 2.5].
+  PipelineSettings settings;
+  settings.distortion = Distortion::linear_gain(3.0);
+  settings.distorted = {false, true, false, false};
+  MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+  Pose tracked = motion_->pose_at(0), avatar = tracked;
+  std::vector<float> ratios;
+  for (int f = 0; f < motion_->frame_count; f += 2) {
+    motion_->pose_at(f, tracked);
+    const FrameReport& report = pipeline.run(tracked, f * motion_->frame_time_s, avatar);
+    const EffectorReport& r = report.effectors[1];
+    if (r.nearest_gap_m < 0.10f || r.reach_weight < 1.0f || !r.reached)
+      continue;
+    const float after = nearest_gap(*body_, fk(motion_->skeleton, avatar), Effector::kRightHand);
+    ratios.push_back(after / r.nearest_gap_m);
+  }
+  QVERIFY(ratios.size() > 50);
+  std::sort(ratios.begin(), ratios.end());
+  const float median = ratios[ratios.size() / 2];
+  qInfo("%zu frames, gap ratio min %.2f median %.2f max %.2f", ratios.size(),
+        double(ratios.front()), double(median), double(ratios.back()));
+  QVERIFY(median > 1.5f && median < 2.1f);
+  QVERIFY(ratios.front() > 1.0f && ratios.back() < 2.5f);
+}
+
+void TestMotionPipeline::steady_state_allocates_nothing() {
+  EGOREACH_REQUIRE_MOCAP();
+  PipelineSettings settings;
+  settings.distortion = Distortion::linear_gain(3.0);
+  settings.distorted = {true, true, true, true};
+  settings.output_filter = OneEuroParams{};
+  settings.max_goal_speed_m_per_s = 3.0f;
+  settings.tracking_loss_fade_s = std::pair{0.3, 0.3};
+  MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+  Pose tracked = motion_->pose_at(0), avatar = tracked;
+  pipeline.run(tracked, 0.0, avatar);
+  const long before = g_allocations.load();
+  for (int f = 1; f < motion_->frame_count; ++f) {
+    motion_->pose_at(f, tracked);
+    pipeline.run(tracked, f * motion_->frame_time_s, avatar, f % 100 < 90);
+  }
+  QCOMPARE(g_allocations.load() - before, 0L);
+}
+
+QTEST_APPLESS_MAIN(TestMotionPipeline)
+#include "test_motion_pipeline.moc"
