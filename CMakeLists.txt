@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # The motion pipeline has a per-frame budget: an unoptimised default build would mislead.
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -27,9 +27,10 @@ option(EGOREACH_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 find_package(glm REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test Sql)
 
 add_subdirectory(core)
+add_subdirectory(db)
 add_subdirectory(app)
 
 if(EGOREACH_BUILD_TESTS)

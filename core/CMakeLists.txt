@@ -13,6 +13,7 @@ target_compile_definitions(egoreach_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 set_target_properties(egoreach_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 egoreach_target_warnings(egoreach_core)
 
-foreach(area skeleton motion body egocentric distortion ik filter pipeline retarget calibration)
+foreach(area skeleton motion body egocentric distortion ik filter pipeline retarget calibration
+    task metrics simulation)
   add_subdirectory(src/${area})
 endforeach()

@@ -9,4 +9,5 @@ build="${EGOREACH_BUILD_DIR:-$root/build}"
 "$root/scripts/install-dependencies.sh"
 cmake -S "$root" -B "$build" -G Ninja -DEGOREACH_WARNINGS_AS_ERRORS=ON
 cmake --build "$build"
+EGOREACH_TEST_PGSQL="$("$root/scripts/start-test-postgres.sh")"; export EGOREACH_TEST_PGSQL
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900

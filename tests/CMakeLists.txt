@@ -1,5 +1,6 @@
 include(EgoReachTesting)
 
 add_subdirectory(core)
+add_subdirectory(db)
 add_subdirectory(app)
 add_subdirectory(benchmarks)

@@ -20,7 +20,12 @@ const std::map<std::string, std::pair<Command, const char*>>& command_table() {
   static const std::map<std::string, std::pair<Command, const char*>> table = {
       {"distort", {run_distort_command, "distort a BVH file egocentrically"}},
       {"retarget", {run_retarget_command, "retarget a BVH file onto another character"}},
+      {"db", {run_db_command, "init, check, back up or restore the clinical database"}},
+      {"patients", {run_patients_command, "list the patients of a database"}},
+      {"export", {run_export_command, "export a patient as CSV or a FHIR R4 bundle"}},
+      {"demo", {run_demo_command, "fill a database with a demonstration clinic"}},
       {"staircase", {run_staircase_command, "run one JND staircase over stdin/stdout"}},
+      {"metrics", {run_metrics_command, "kinematic metrics of a reach from a t,x,y,z CSV"}},
       {"calibration-study",
        {run_calibration_study_command, "compare JND estimators on simulated patients"}},
   };

@@ -11,3 +11,4 @@ function(egoreach_add_benchmark name)
 endfunction()
 
 egoreach_add_benchmark(bench_motion_pipeline core/bench_motion_pipeline.cpp)
+add_subdirectory(db)

@@ -9,7 +9,12 @@ namespace egoreach::cli {
 
 int run_distort_command(const std::vector<std::string>& args);
 int run_retarget_command(const std::vector<std::string>& args);
+int run_db_command(const std::vector<std::string>& args);
+int run_patients_command(const std::vector<std::string>& args);
+int run_export_command(const std::vector<std::string>& args);
+int run_demo_command(const std::vector<std::string>& args);
 int run_staircase_command(const std::vector<std::string>& args);
+int run_metrics_command(const std::vector<std::string>& args);
 int run_calibration_study_command(const std::vector<std::string>& args);
 
 }  // namespace egoreach::cli

@@ -3,6 +3,5 @@ target_sources(egoreach_core PRIVATE
   body_calibration.cpp
   body_model.cpp
   body_state.cpp
-  closest_point.cpp
   surface_landmarks.cpp
 )

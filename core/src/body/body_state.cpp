@@ -11,17 +11,15 @@ glm::vec3 safe_normalize(glm::vec3 v, glm::vec3 fallback) {
   return length > 1e-9f ? v / length : fallback;
 }
 
-// The rotation taking unit vector `from` to unit vector `to` about their common normal
-// (Rodrigues). `half_turn_axis` (perpendicular to `from`) is used when they are opposite.
-glm::mat3 minimal_rotation(glm::vec3 from, glm::vec3 to, glm::vec3 half_turn_axis) {
+// v turned by the rotation taking unit vector `from` to unit vector `to` about their
+// common normal (Rodrigues, applied to the vector: no matrix needed). `half_turn_axis`
+// (a unit vector perpendicular to `from`) is the axis used when they are opposite.
+glm::vec3 rotate_minimally(glm::vec3 from, glm::vec3 to, glm::vec3 v, glm::vec3 half_turn_axis) {
   const float c = glm::dot(from, to);
-  if (c < -1.0f + 1e-6f) {
-    const glm::vec3 k = half_turn_axis;
-    return 2.0f * glm::outerProduct(k, k) - glm::mat3(1.0f);
-  }
+  if (c < -1.0f + 1e-6f)
+    return 2.0f * glm::dot(half_turn_axis, v) * half_turn_axis - v;
   const glm::vec3 k = glm::cross(from, to);
-  const glm::mat3 kx(0.0f, k.z, -k.y, -k.z, 0.0f, k.x, k.y, -k.x, 0.0f);  // column-major
-  return glm::mat3(1.0f) + kx + kx * kx * (1.0f / (1.0f + c));
+  return v * c + glm::cross(k, v) + k * (glm::dot(k, v) / (1.0f + c));
 }
 
 }  // namespace
@@ -29,6 +27,7 @@ glm::mat3 minimal_rotation(glm::vec3 from, glm::vec3 to, glm::vec3 half_turn_axi
 BodyState::BodyState(const BodyModel& body)
     : point_pos_world_m(body.points.size()),
       triangle_frames(body.triangles.size()),
+      prepared_triangles(body.triangles.size()),
       capsule_start_world_m(body.capsules.size()),
       capsule_end_world_m(body.capsules.size()),
       capsule_frames(body.capsules.size()) {}
@@ -41,8 +40,10 @@ void BodyState::update(const BodyModel& body, std::span<const RigidTransform> gl
   for (std::size_t t = 0; t < body.triangles.size(); ++t) {
     const auto& idx = body.triangles[t].points;
     const glm::vec3 a = point_pos_world_m[idx[0]];
-    const glm::vec3 ab = point_pos_world_m[idx[1]] - a;
-    const glm::vec3 ac = point_pos_world_m[idx[2]] - a;
+    prepared_triangles[t] =
+        prepare_triangle(a, point_pos_world_m[idx[1]], point_pos_world_m[idx[2]]);
+    const glm::vec3 ab = prepared_triangles[t].ab;
+    const glm::vec3 ac = prepared_triangles[t].ac;
     const glm::vec3 normal = safe_normalize(glm::cross(ab, ac), {0.0f, 0.0f, 1.0f});
     const glm::vec3 edge = safe_normalize(ab, {1.0f, 0.0f, 0.0f});
     triangle_frames[t] = glm::mat3(edge, glm::cross(normal, edge), normal);
@@ -69,7 +70,7 @@ void BodyState::update(const BodyModel& body, std::span<const RigidTransform> gl
     capsule_end_world_m[c] = global[capsule.end_joint].translation_m;
     const glm::vec3 axis = safe_normalize(capsule_end_world_m[c] - capsule_start_world_m[c], down);
     // Re-orthonormalised: near the singular direction the rotation's float error grows.
-    const glm::vec3 turned_right = minimal_rotation(down, axis, right) * right;
+    const glm::vec3 turned_right = rotate_minimally(down, axis, right, right);
     const glm::vec3 first = safe_normalize(turned_right - glm::dot(turned_right, axis) * axis,
                                            glm::cross(axis, glm::vec3(0.0f, 0.0f, 1.0f)));
     capsule_frames[c] = glm::mat3(first, axis, glm::cross(first, axis));

@@ -23,10 +23,7 @@ struct SurfaceHit {
 SurfaceHit closest_on_element(const BodyModel& body, const BodyState& state, int element,
                               glm::vec3 p) {
   if (body.is_triangle(element)) {
-    const auto& idx = body.triangles[element].points;
-    const TrianglePoint hit =
-        closest_point_on_triangle(p, state.point_pos_world_m[idx[0]],
-                                  state.point_pos_world_m[idx[1]], state.point_pos_world_m[idx[2]]);
+    const TrianglePoint hit = closest_point_on_triangle(p, state.prepared_triangles[element]);
     return {hit.point_m, state.triangle_frames[element][2], hit.barycentric};
   }
   const int c = element - static_cast<int>(body.triangles.size());
@@ -41,6 +38,14 @@ SurfaceHit closest_on_element(const BodyModel& body, const BodyState& state, int
       radial_length > 1e-7f ? radial / radial_length : state.capsule_frames[c][0];
   return {axis_point + body.capsules[c].radius_m * normal, normal, {t, 0.0f, 0.0f}};
 }
+
+glm::vec3 to_local(const glm::mat3& frame, glm::vec3 v) {
+  return {glm::dot(frame[0], v), glm::dot(frame[1], v), glm::dot(frame[2], v)};
+}
+
+// The gap below which the nearest pair between the effector's axis and an element is
+// refined by a second projection (contacts and near elements need it exact).
+constexpr float kRefineBelowM = 0.15f;
 
 const glm::mat3& element_frame(const BodyModel& body, const BodyState& state, int element) {
   if (body.is_triangle(element))
@@ -146,10 +151,14 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
     const int element = shape.elements[k];
     // The nearest pair between the effector's axis and the element, by alternating
     // projections (both are convex; two rounds are within a millimetre on a body mesh).
+    // Far elements keep the first projection: their weight is small, and decoding is
+    // exact for any point of the effector's axis, nearest or not.
     SurfaceHit hit = closest_on_element(body, state, element, goal);
     float s = closest_parameter_on_segment(hit.point_m, base, base + axis);
-    hit = closest_on_element(body, state, element, base + s * axis);
-    s = closest_parameter_on_segment(hit.point_m, base, base + axis);
+    if (glm::distance(hit.point_m, base + s * axis) < kRefineBelowM) {
+      hit = closest_on_element(body, state, element, base + s * axis);
+      s = closest_parameter_on_segment(hit.point_m, base, base + axis);
+    }
     const glm::vec3 effector_point = base + s * axis;
 
     const glm::vec3 to_effector = effector_point - hit.point_m;
@@ -167,12 +176,14 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
         std::max(glm::dot(hit.normal, direction), params.orthogonality_epsilon);
 
     const glm::mat3& frame = element_frame(body, state, element);
-    const glm::mat3 to_local = glm::transpose(frame);
     ElementCoordinate& c = out.elements[k];
     c.element = element;
     c.surface_param = hit.param;
-    c.normal_local = to_local * hit.normal;
-    c.direction_local = to_local * direction;
+    // Into the element's frame: the transpose of an orthonormal frame, as three dots.
+    c.normal_local =
+        body.is_triangle(element) ? glm::vec3(0.0f, 0.0f, 1.0f) : to_local(frame, hit.normal);
+    c.direction_local = to_local(frame, direction);
+    c.direction_world = direction;
     c.gap_m = gap;
     c.effector_param = s;
     c.weight = proximity * orthogonality;
@@ -201,6 +212,8 @@ glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
   // Dividing by the sum of the float weights removes their normalisation's rounding.
   glm::dvec3 goal(0.0);
   double weight_sum = 0.0;
+  const bool linear = distortion.kind == DistortionKind::kLinearGain;
+  const float linear_factor = linear ? static_cast<float>(gain_factor(distortion.gain_db)) : 1.0f;
   for (const ElementCoordinate& c : coordinates.elements) {
     const int element = c.element;
     glm::vec3 surface_point;
@@ -219,7 +232,9 @@ glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
     }
     const glm::vec3 direction = element_frame(body, state, element) * c.direction_local;
     // A touch or a penetration is never distorted (D(0) = 0; no gain pushes into the body).
-    float gap = c.gap_m > 0.0f ? distortion.distorted_distance_m(c.gap_m) : c.gap_m;
+    float gap = c.gap_m;
+    if (gap > 0.0f)
+      gap = linear ? linear_factor * gap : distortion.distorted_distance_m(gap);
     if (params.normalise_by_path && c.path_length_m > 1e-6f) {
       // Rescale from the encoding body's proportions to this body's own (Molla's tau).
       gap *= path_length_m(body, state, body.element_role(element),
@@ -233,6 +248,26 @@ glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
   }
   return weight_sum > 0.0 ? glm::vec3(goal / weight_sum)
                           : state.effector_goal_world_m(body, coordinates.effector);
+}
+
+glm::vec3 goal_displacement_in_encoding_pose(const EgocentricCoordinates& coordinates,
+                                             const Distortion& distortion) {
+  if (distortion.is_identity())
+    return glm::vec3(0.0f);
+  const bool linear = distortion.kind == DistortionKind::kLinearGain;
+  const float linear_factor = linear ? static_cast<float>(gain_factor(distortion.gain_db)) : 1.0f;
+  glm::dvec3 displacement(0.0);
+  double weight_sum = 0.0;
+  for (const ElementCoordinate& c : coordinates.elements) {
+    weight_sum += c.weight;
+    if (c.gap_m <= 0.0f)
+      continue;  // a touch or a penetration is never distorted
+    const float distorted =
+        linear ? linear_factor * c.gap_m : distortion.distorted_distance_m(c.gap_m);
+    displacement +=
+        static_cast<double>(c.weight * (distorted - c.gap_m)) * glm::dvec3(c.direction_world);
+  }
+  return weight_sum > 0.0 ? glm::vec3(displacement / weight_sum) : glm::vec3(0.0f);
 }
 
 }  // namespace egoreach

@@ -71,8 +71,7 @@ const FrameReport& MotionPipeline::run(const Pose& tracked_pose, double time_s, 
     const glm::vec3 goal_offset = shape.goal_fraction * state_.effector_axis_world_m[e];
     const glm::vec3 real_end = tracked_global_[shape.joint].translation_m;
     glm::vec3 end_goal =
-        decode_effector(body_, state_, coordinates, settings_.distortion, settings_.egocentric) -
-        goal_offset;
+        real_end + goal_displacement_in_encoding_pose(coordinates, settings_.distortion);
 
     const LimbLengths lengths = measure_limb(tracked_global_, chain);
     const glm::vec3 root = tracked_global_[shape.limb_root].translation_m;

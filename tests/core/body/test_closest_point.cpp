@@ -17,6 +17,7 @@ class TestClosestPoint : public QObject {
   void triangle_regions_worked_by_hand();
   void degenerate_triangle();
   void segment_parameter();
+  void prepared_triangle_agrees_with_the_region_test();
 };
 
 namespace {
@@ -79,6 +80,27 @@ void TestClosestPoint::segment_parameter() {
   QCOMPARE(closest_parameter_on_segment({-3, 1, 0}, a, b), 0.0f);
   QCOMPARE(closest_parameter_on_segment({9, 1, 1}, a, b), 1.0f);
   QCOMPARE(closest_parameter_on_segment({1, 1, 1}, a, a), 0.0f);  // a point-segment
+}
+
+void TestClosestPoint::prepared_triangle_agrees_with_the_region_test() {
+  std::mt19937 rng(11);
+  int inside = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const glm::vec3 a = random_vec(rng, 0.3f), b = random_vec(rng, 0.3f), c = random_vec(rng, 0.3f);
+    const glm::vec3 p = random_vec(rng, 0.4f);
+    const TrianglePoint reference = closest_point_on_triangle(p, a, b, c);
+    const TrianglePoint prepared = closest_point_on_triangle(p, prepare_triangle(a, b, c));
+    QVERIFY(glm::distance(reference.point_m, prepared.point_m) < 1e-5f);
+    QVERIFY(glm::distance(reference.barycentric, prepared.barycentric) < 1e-4f);
+    const auto& w = reference.barycentric;
+    if (w.x > 0.0f && w.y > 0.0f && w.z > 0.0f)
+      ++inside;
+  }
+  QVERIFY(inside > 200);  // the fast path was exercised
+  // A degenerate triangle takes the region test.
+  const TrianglePoint flat = closest_point_on_triangle(
+      {1.5f, 1.0f, 0.0f}, prepare_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}));
+  QVERIFY(glm::distance(flat.point_m, glm::vec3(1.5f, 0.0f, 0.0f)) < 1e-5f);
 }
 
 QTEST_APPLESS_MAIN(TestClosestPoint)

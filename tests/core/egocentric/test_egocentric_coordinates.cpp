@@ -22,6 +22,7 @@ class TestEgocentricCoordinates : public QObject {
   void a_touch_is_never_moved();
   void linear_gain_scales_an_isolated_gap();
   void path_normalisation_cancels_on_the_same_body();
+  void displacement_in_encoding_pose_matches_the_full_decode();
 
  private:
   std::optional<BvhMotion> motion_;
@@ -181,6 +182,32 @@ void TestEgocentricCoordinates::path_normalisation_cancels_on_the_same_body() {
   const glm::vec3 goal = state.effector_goal_world_m(*body_, Effector::kRightHand);
   QVERIFY(glm::distance(decode_effector(*body_, state, coordinates, Distortion::identity(), params),
                         goal) < 1e-5f);
+}
+
+void TestEgocentricCoordinates::displacement_in_encoding_pose_matches_the_full_decode() {
+  EGOREACH_REQUIRE_MOCAP();
+  std::mt19937 rng(99);
+  BodyState state(*body_);
+  std::vector<RigidTransform> global(motion_->skeleton.joint_count());
+  EgocentricCoordinates coordinates;
+  const Distortion distortions[] = {Distortion::linear_gain(3.0), Distortion::linear_gain(-6.0),
+                                    Distortion::exponential(1.0, 0.3).value(),
+                                    Distortion::cosine(0.05, 0.4).value()};
+  for (int trial = 0; trial < 100; ++trial) {
+    compute_global_transforms(motion_->skeleton, random_pose(*motion_, *body_, rng), global);
+    state.update(*body_, global);
+    for (Effector e : kAllEffectors) {
+      encode_effector(*body_, state, e, {}, coordinates);
+      const glm::vec3 goal = state.effector_goal_world_m(*body_, e);
+      for (const Distortion& d : distortions) {
+        const glm::vec3 full = decode_effector(*body_, state, coordinates, d, {}) - goal;
+        const glm::vec3 fast = goal_displacement_in_encoding_pose(coordinates, d);
+        QVERIFY2(
+            glm::distance(full, fast) < 2e-6f,
+            qPrintable(QString("trial %1: %2 m apart").arg(trial).arg(glm::distance(full, fast))));
+      }
+    }
+  }
 }
 
 QTEST_APPLESS_MAIN(TestEgocentricCoordinates)

@@ -38,6 +38,7 @@ struct ElementCoordinate {
   glm::vec3 surface_param;    // triangle: barycentric (a, b, c); capsule: (t along axis, 0, 0)
   glm::vec3 normal_local;     // capsule only: outward normal at x_i, in the capsule's frame
   glm::vec3 direction_local;  // unit direction of v_i in the element's frame
+  glm::vec3 direction_world;  // the same in the world frame of the encoding pose
   float gap_m;                // signed |v_i|: the effector surface's distance to x_i
   float effector_param;       // where along the effector's axis its nearest point lies
   float weight;               // lambda_i, normalised
@@ -63,5 +64,11 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
 glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
                           const EgocentricCoordinates& coordinates, const Distortion& distortion,
                           const EgocentricParams& params);
+
+// The distorted goal minus the goal, decoded on the body and pose that were encoded:
+// there every x_i is unchanged, so p' - p = sum_i lambda_i dir_i (f(|v_i|) - |v_i|).
+// Equal to decode_effector(...) - goal, at a fraction of its cost (the per-frame path).
+glm::vec3 goal_displacement_in_encoding_pose(const EgocentricCoordinates& coordinates,
+                                             const Distortion& distortion);
 
 }  // namespace egoreach

@@ -1,0 +1,8 @@
+# Sources of core/metrics.
+target_sources(egoreach_core PRIVATE
+  dropout_rule.cpp
+  movement_rule.cpp
+  reach_metrics.cpp
+  smoothness.cpp
+  speed_peaks.cpp
+)

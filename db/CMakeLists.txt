@@ -1,0 +1,47 @@
+# egoreach::db: the clinical database (Qt6 Core + Sql). Sources are listed here.
+# SQLite through QSQLITE by default, PostgreSQL through QPSQL; the raw sqlite3 handle is
+# used for the online backup API, libsodium for Argon2id password hashes.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Sql)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+add_library(egoreach_db STATIC
+  src/accounts.cpp
+  src/assessments.cpp
+  src/audit_log.cpp
+  src/calibrations.cpp
+  src/csv_export.cpp
+  src/database.cpp
+  src/database_file_probe.cpp
+  src/database_location.cpp
+  src/demo_clinic.cpp
+  src/dialect.cpp
+  src/fhir_export.cpp
+  src/maintenance.cpp
+  src/motion_format.cpp
+  src/output_path.cpp
+  src/password_hasher.cpp
+  src/patients.cpp
+  src/principal.cpp
+  src/programs.cpp
+  src/questionnaires.cpp
+  src/recording_writer.cpp
+  src/schema.cpp
+  src/session_lease.cpp
+  src/sessions.cpp
+  src/sql.cpp
+  src/staircase_runs.cpp
+  src/trials.cpp
+)
+add_library(egoreach::db ALIAS egoreach_db)
+
+target_include_directories(egoreach_db
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(egoreach_db
+  PUBLIC egoreach::core Qt6::Core Qt6::Sql
+  PRIVATE SQLite::SQLite3 PkgConfig::SODIUM Threads::Threads)
+set_target_properties(egoreach_db PROPERTIES POSITION_INDEPENDENT_CODE ON)
+egoreach_target_warnings(egoreach_db)

@@ -1,0 +1,39 @@
+#pragma once
+// Where a database lives: an SQLite file or a PostgreSQL server.
+
+#include <string>
+
+#include "egoreach/core/result.h"
+#include "egoreach/db/dialect.h"
+
+namespace egoreach::db {
+
+struct DatabaseLocation {
+  Backend backend = Backend::kSqlite;
+  std::string sqlite_path;  // absolute or relative file path (SQLite)
+  // "host=H;port=P;user=U;dbname=D[;password=W]" (PostgreSQL), the form of
+  // EGOREACH_TEST_PGSQL.
+  std::string pg_conninfo;
+
+  static DatabaseLocation sqlite(std::string path);
+  static DatabaseLocation postgres(std::string conninfo);
+
+  // For messages: the file path, or "postgresql://user@host:port/dbname" (no password).
+  std::string describe() const;
+};
+
+struct PgConnectionInfo {
+  std::string host;
+  int port = 5432;
+  std::string user;
+  std::string dbname;
+  std::string password;
+};
+// Parses "key=value;key=value"; an error names the bad key.
+Result<PgConnectionInfo> parse_pg_conninfo(const std::string& conninfo);
+
+// The default SQLite file: <QStandardPaths::AppDataLocation>/egoreach.sqlite, where the
+// application is named "EgoReach" when Qt was not told a name; EGOREACH_DB overrides it.
+std::string default_database_path();
+
+}  // namespace egoreach::db

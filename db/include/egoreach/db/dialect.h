@@ -1,0 +1,54 @@
+#pragma once
+// Dialect: every difference between SQLite and PostgreSQL SQL lives here (column types,
+// auto-increment keys, STRICT tables, per-connection settings, write transactions, the
+// schema-version store, append-only triggers), so the repositories' SQL is one text
+// that runs on both.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace egoreach::db {
+
+enum class Backend { kSqlite, kPostgres };
+
+class Dialect {
+ public:
+  explicit Dialect(Backend backend) : backend_(backend) {}
+
+  Backend backend() const { return backend_; }
+  const char* qt_driver() const;  // "QSQLITE" or "QPSQL"
+
+  // Expands the portable DDL placeholders {PK} {INT} {REAL} {TEXT} {BLOB} and {STRICT}
+  // (the table options after the closing parenthesis).
+  std::string expand_ddl(std::string_view ddl) const;
+
+  // Statements run on every new read-write connection (SQLite PRAGMAs).
+  std::vector<std::string> connection_setup(int busy_timeout_ms) const;
+  // Starts a transaction that will write: SQLite takes the write lock at once so two
+  // processes never deadlock upgrading a read lock (which fails with SQLITE_BUSY at once,
+  // ignoring the busy timeout).
+  std::string begin_write() const;
+
+  // The schema version: PRAGMA user_version on SQLite, a one-row table on PostgreSQL.
+  std::vector<std::string> version_store_setup() const;
+  std::string read_version() const;
+  std::string write_version(int version) const;
+  // Serialises concurrent migrations inside the migration transaction (empty: none needed,
+  // BEGIN IMMEDIATE already does it on SQLite).
+  std::string lock_for_migration() const;
+
+  // Statements that make `table` append-only: UPDATE and DELETE abort inside the database.
+  std::vector<std::string> append_only_guard(std::string_view table) const;
+
+  // Liveness lease of a running session on PostgreSQL (advisory locks held by the
+  // connection, released by the server when the process dies). Empty on SQLite, which
+  // uses a lock file (see session_lease.h).
+  std::string try_lease(std::string_view key_placeholder) const;
+  std::string release_lease(std::string_view key_placeholder) const;
+
+ private:
+  Backend backend_;
+};
+
+}  // namespace egoreach::db

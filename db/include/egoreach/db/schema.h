@@ -1,0 +1,21 @@
+#pragma once
+// The schema and its ordered migrations. Version N is reached by applying migrations
+// 1..N in order, each in one transaction that also records the new version, so an
+// interrupted migration leaves the previous version intact. Versions:
+//   1  patients, users (accounts and roles), programs (prescriptions), sessions, trials,
+//      the append-only audit log
+//   2  calibrations (body dimensions, JND), staircase runs, motion recordings
+//   3  questionnaire responses (answers, scores), clinical assessments, patient height
+
+#include "egoreach/core/result.h"
+#include "egoreach/db/database.h"
+
+namespace egoreach::db {
+
+int latest_schema_version();
+
+// Migrates from the current version up to `target_version` (<= latest). A database
+// whose version is above latest_schema_version() is refused: it comes from a newer build.
+Status migrate(const Database& db, int target_version);
+
+}  // namespace egoreach::db

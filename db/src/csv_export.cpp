@@ -1,0 +1,150 @@
+#include "egoreach/db/csv_export.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include <QDateTime>
+
+#include "egoreach/db/assessments.h"
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/questionnaires.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/staircase_runs.h"
+#include "egoreach/db/trials.h"
+
+namespace egoreach::db {
+
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);  // C locale: '.' decimal point
+  return buf;
+}
+std::string num(const std::optional<double>& v) {
+  return v ? num(*v) : std::string();
+}
+std::string integer(std::int64_t v) {
+  return std::to_string(v);
+}
+std::string iso_time(std::int64_t ms) {
+  return QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC).toString(Qt::ISODateWithMs).toStdString();
+}
+
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header) { row(header); }
+  void row(const std::vector<std::string>& fields) {
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (i > 0)
+        out_ += ',';
+      out_ += csv_field(fields[i]);
+    }
+    out_ += "\r\n";
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+}  // namespace
+
+std::string csv_field(const std::string& value) {
+  if (value.find_first_of(",\"\r\n") == std::string::npos)
+    return value;
+  std::string out = "\"";
+  for (const char c : value) {
+    if (c == '"')
+      out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
+                                     std::int64_t patient_id, bool identified) {
+  if (Status s = require_staff(who, "export patient data"); !s)
+    return make_error(s.error());
+  auto patient = PatientRepository(db).get(who, patient_id);
+  if (!patient)
+    return make_error(patient.error());
+  auto sessions = SessionRepository(db).list_for_patient(who, patient_id);
+  if (!sessions)
+    return make_error(sessions.error());
+  auto trials = TrialRepository(db).list_for_patient(who, patient_id);
+  if (!trials)
+    return make_error(trials.error());
+  auto questionnaires = QuestionnaireRepository(db).list_for_patient(who, patient_id);
+  if (!questionnaires)
+    return make_error(questionnaires.error());
+  auto assessments = AssessmentRepository(db).list_for_patient(who, patient_id);
+  if (!assessments)
+    return make_error(assessments.error());
+  auto staircases = StaircaseRunRepository(db).list_for_patient(who, patient_id);
+  if (!staircases)
+    return make_error(staircases.error());
+
+  const std::string pseudonym = patient.value().data.pseudonym;
+  const std::string name = patient.value().data.full_name.value_or("");
+  auto id_columns = [&](std::vector<std::string> header) {
+    header.insert(header.begin(), "pseudonym");
+    if (identified)
+      header.insert(header.begin() + 1, "full_name");
+    return header;
+  };
+  auto id_values = [&](std::vector<std::string> row) {
+    row.insert(row.begin(), pseudonym);
+    if (identified)
+      row.insert(row.begin() + 1, name);
+    return row;
+  };
+
+  CsvExport out;
+  Table s(id_columns({"session_id", "game", "status", "started_at", "ended_at", "program_id"}));
+  for (const Session& x : sessions.value()) {
+    s.row(id_values({integer(x.id), x.game, std::string(session_status_name(x.status)),
+                     iso_time(x.started_at_ms), x.ended_at_ms ? iso_time(*x.ended_at_ms) : "",
+                     x.program_id ? integer(*x.program_id) : ""}));
+  }
+  out.sessions = s.take();
+
+  Table t(id_columns({"session_id", "trial_index", "started_at", "ended_at", "target_x_m",
+                      "target_y_m", "target_z_m", "gain_db", "success", "movement_time_s",
+                      "peak_speed_m_s", "path_length_ratio", "sparc", "ldlj", "detected"}));
+  for (const Trial& x : trials.value()) {
+    const TrialRecord& r = x.record;
+    t.row(id_values({integer(r.session_id), integer(r.trial_index), iso_time(r.started_at_ms),
+                     iso_time(r.ended_at_ms), num(r.target_pos_world_m.x),
+                     num(r.target_pos_world_m.y), num(r.target_pos_world_m.z), num(r.gain_db),
+                     r.success ? "1" : "0", num(r.movement_time_s), num(r.peak_speed_m_s),
+                     num(r.path_length_ratio), num(r.sparc), num(r.ldlj),
+                     r.detected ? (*r.detected ? "1" : "0") : ""}));
+  }
+  out.trials = t.take();
+
+  Table c(id_columns({"kind", "instrument", "scale", "score", "unit", "at", "session_id"}));
+  for (const QuestionnaireResponse& q : questionnaires.value()) {
+    for (const auto& [scale, score] : q.data.scores) {
+      c.row(id_values({"questionnaire", q.data.instrument, scale, num(score), "score",
+                       iso_time(q.answered_at_ms),
+                       q.data.session_id ? integer(*q.data.session_id) : ""}));
+    }
+  }
+  for (const Assessment& a : assessments.value()) {
+    c.row(id_values({"clinical_assessment", a.data.instrument, a.data.side, num(a.data.score),
+                     a.data.instrument == "box_and_block" ? "blocks/min" : "score",
+                     iso_time(a.assessed_at_ms), ""}));
+  }
+  for (const StaircaseRun& r : staircases.value()) {
+    c.row(
+        id_values({"jnd", r.data.method, "jnd", num(r.data.jnd_db), "dB", iso_time(r.created_at_ms),
+                   r.data.session_id ? integer(*r.data.session_id) : ""}));
+  }
+  out.scores = c.take();
+  return out;
+}
+
+}  // namespace egoreach::db

@@ -1,0 +1,87 @@
+#include "egoreach/db/database_location.h"
+
+#include <cstdlib>
+
+#include <QCoreApplication>
+#include <QStandardPaths>
+
+namespace egoreach::db {
+
+DatabaseLocation DatabaseLocation::sqlite(std::string path) {
+  DatabaseLocation l;
+  l.backend = Backend::kSqlite;
+  l.sqlite_path = std::move(path);
+  return l;
+}
+
+DatabaseLocation DatabaseLocation::postgres(std::string conninfo) {
+  DatabaseLocation l;
+  l.backend = Backend::kPostgres;
+  l.pg_conninfo = std::move(conninfo);
+  return l;
+}
+
+std::string DatabaseLocation::describe() const {
+  if (backend == Backend::kSqlite)
+    return sqlite_path;
+  const auto info = parse_pg_conninfo(pg_conninfo);
+  if (!info)
+    return "postgresql (" + info.error() + ")";
+  const PgConnectionInfo& i = info.value();
+  return "postgresql://" + i.user + "@" + i.host + ":" + std::to_string(i.port) + "/" + i.dbname;
+}
+
+Result<PgConnectionInfo> parse_pg_conninfo(const std::string& conninfo) {
+  PgConnectionInfo info;
+  std::size_t start = 0;
+  while (start < conninfo.size()) {
+    std::size_t end = conninfo.find(';', start);
+    if (end == std::string::npos)
+      end = conninfo.size();
+    const std::string item = conninfo.substr(start, end - start);
+    start = end + 1;
+    if (item.empty())
+      continue;
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      return make_error("PostgreSQL connection string: '" + item + "' is not key=value");
+    }
+    const std::string key = item.substr(0, eq);
+    const std::string value = item.substr(eq + 1);
+    if (key == "host") {
+      info.host = value;
+    } else if (key == "port") {
+      char* tail = nullptr;
+      const long port = std::strtol(value.c_str(), &tail, 10);
+      if (value.empty() || *tail != '\0' || port <= 0 || port > 65535) {
+        return make_error("PostgreSQL connection string: port '" + value + "' is not a port");
+      }
+      info.port = static_cast<int>(port);
+    } else if (key == "user") {
+      info.user = value;
+    } else if (key == "dbname") {
+      info.dbname = value;
+    } else if (key == "password") {
+      info.password = value;
+    } else {
+      return make_error("PostgreSQL connection string: unknown key '" + key +
+                        "' (expected host, port, user, dbname, password)");
+    }
+  }
+  if (info.host.empty() || info.dbname.empty()) {
+    return make_error("PostgreSQL connection string '" + conninfo + "' needs host and dbname");
+  }
+  return info;
+}
+
+std::string default_database_path() {
+  if (const char* env = std::getenv("EGOREACH_DB"); env != nullptr && *env != '\0')
+    return env;
+  if (QCoreApplication::applicationName().isEmpty() || QCoreApplication::instance() == nullptr) {
+    QCoreApplication::setApplicationName(QStringLiteral("EgoReach"));
+  }
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return (dir + QStringLiteral("/egoreach.sqlite")).toStdString();
+}
+
+}  // namespace egoreach::db

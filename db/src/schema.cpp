@@ -1,0 +1,261 @@
+#include "egoreach/db/schema.h"
+
+#include <string>
+#include <vector>
+
+#include "sql.h"
+
+namespace egoreach::db {
+
+namespace {
+
+struct Migration {
+  int version;
+  std::vector<const char*> ddl;  // portable DDL, see Dialect::expand_ddl
+  bool audit_guard = false;      // make audit_log append-only after the DDL
+};
+
+// Never edit a released migration: add a new one. Times are milliseconds since the Unix
+// epoch (UTC), lengths metres, durations seconds, gains dB; booleans are 0/1 integers.
+const std::vector<Migration>& migrations() {
+  static const std::vector<Migration> list = {
+      {1,
+       {
+           R"(CREATE TABLE patients (
+  id {PK},
+  pseudonym {TEXT} NOT NULL UNIQUE,
+  full_name {TEXT},
+  birth_year {INT} CHECK (birth_year IS NULL OR (birth_year >= 1900 AND birth_year <= 2100)),
+  sex {TEXT} NOT NULL DEFAULT 'unknown' CHECK (sex IN ('female', 'male', 'other', 'unknown')),
+  handedness {TEXT} NOT NULL DEFAULT 'unknown'
+    CHECK (handedness IN ('left', 'right', 'ambidextrous', 'unknown')),
+  affected_side {TEXT} NOT NULL DEFAULT 'none'
+    CHECK (affected_side IN ('left', 'right', 'both', 'none')),
+  notes {TEXT} NOT NULL DEFAULT '',
+  created_at_ms {INT} NOT NULL,
+  updated_at_ms {INT} NOT NULL
+){STRICT})",
+           R"(CREATE TABLE users (
+  id {PK},
+  username {TEXT} NOT NULL UNIQUE,
+  display_name {TEXT} NOT NULL,
+  role {TEXT} NOT NULL CHECK (role IN ('administrator', 'therapist', 'patient_kiosk')),
+  password_hash {TEXT} NOT NULL,
+  patient_id {INT} REFERENCES patients(id),
+  failed_logins {INT} NOT NULL DEFAULT 0,
+  locked_until_ms {INT} NOT NULL DEFAULT 0,
+  active {INT} NOT NULL DEFAULT 1,
+  created_at_ms {INT} NOT NULL,
+  CHECK ((role = 'patient_kiosk' AND patient_id IS NOT NULL) OR
+         (role <> 'patient_kiosk' AND patient_id IS NULL))
+){STRICT})",
+           R"(CREATE TABLE programs (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  name {TEXT} NOT NULL,
+  games {TEXT} NOT NULL,
+  sessions_per_week {INT} NOT NULL CHECK (sessions_per_week BETWEEN 1 AND 21),
+  trials_per_session {INT} NOT NULL CHECK (trials_per_session BETWEEN 1 AND 1000),
+  gain_policy {TEXT} NOT NULL CHECK (gain_policy IN ('fixed', 'below_jnd', 'progressive')),
+  gain_db {REAL} NOT NULL,
+  min_gain_db {REAL} NOT NULL,
+  max_gain_db {REAL} NOT NULL,
+  active {INT} NOT NULL DEFAULT 1,
+  created_at_ms {INT} NOT NULL,
+  CHECK (min_gain_db <= gain_db AND gain_db <= max_gain_db)
+){STRICT})",
+           "CREATE INDEX programs_by_patient ON programs(patient_id)",
+           R"(CREATE TABLE sessions (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  program_id {INT} REFERENCES programs(id),
+  game {TEXT} NOT NULL,
+  started_by {TEXT} NOT NULL,
+  started_at_ms {INT} NOT NULL,
+  ended_at_ms {INT},
+  status {TEXT} NOT NULL CHECK (status IN ('active', 'completed', 'aborted', 'interrupted'))
+){STRICT})",
+           "CREATE INDEX sessions_by_patient ON sessions(patient_id, started_at_ms)",
+           "CREATE INDEX sessions_by_status ON sessions(status)",
+           R"(CREATE TABLE trials (
+  id {PK},
+  session_id {INT} NOT NULL REFERENCES sessions(id),
+  trial_index {INT} NOT NULL CHECK (trial_index >= 0),
+  started_at_ms {INT} NOT NULL,
+  ended_at_ms {INT} NOT NULL,
+  target_x_m {REAL} NOT NULL,
+  target_y_m {REAL} NOT NULL,
+  target_z_m {REAL} NOT NULL,
+  gain_db {REAL} NOT NULL,
+  success {INT} NOT NULL CHECK (success IN (0, 1)),
+  movement_time_s {REAL},
+  peak_speed_m_s {REAL},
+  path_length_ratio {REAL},
+  sparc {REAL},
+  ldlj {REAL},
+  detected {INT} CHECK (detected IS NULL OR detected IN (0, 1)),
+  UNIQUE (session_id, trial_index),
+  CHECK (ended_at_ms >= started_at_ms)
+){STRICT})",
+           R"(CREATE TABLE audit_log (
+  id {PK},
+  at_ms {INT} NOT NULL,
+  actor_user_id {INT},
+  actor {TEXT} NOT NULL,
+  action {TEXT} NOT NULL,
+  table_name {TEXT} NOT NULL,
+  row_id {INT},
+  patient_id {INT},
+  details {TEXT} NOT NULL
+){STRICT})",
+           "CREATE INDEX audit_by_patient ON audit_log(patient_id)",
+       },
+       true},
+      {2,
+       {
+           R"(CREATE TABLE calibrations (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  created_at_ms {INT} NOT NULL,
+  shoulder_width_m {REAL} NOT NULL CHECK (shoulder_width_m > 0 AND shoulder_width_m < 1),
+  left_arm_length_m {REAL} NOT NULL CHECK (left_arm_length_m > 0 AND left_arm_length_m < 1.5),
+  right_arm_length_m {REAL} NOT NULL CHECK (right_arm_length_m > 0 AND right_arm_length_m < 1.5),
+  eye_height_m {REAL} NOT NULL CHECK (eye_height_m > 0 AND eye_height_m < 2.5),
+  jnd_db {REAL},
+  body_model {TEXT} NOT NULL DEFAULT ''
+){STRICT})",
+           "CREATE INDEX calibrations_by_patient ON calibrations(patient_id, created_at_ms)",
+           R"(CREATE TABLE staircase_runs (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  session_id {INT} REFERENCES sessions(id),
+  method {TEXT} NOT NULL CHECK (method IN ('updown', 'psi')),
+  jnd_db {REAL} NOT NULL,
+  se_db {REAL},
+  trial_count {INT} NOT NULL CHECK (trial_count >= 0),
+  levels {TEXT} NOT NULL,
+  created_at_ms {INT} NOT NULL
+){STRICT})",
+           "CREATE INDEX staircase_runs_by_patient ON staircase_runs(patient_id)",
+           R"(CREATE TABLE motion_recordings (
+  id {PK},
+  trial_id {INT} NOT NULL UNIQUE REFERENCES trials(id),
+  format_version {INT} NOT NULL,
+  joint_count {INT} NOT NULL CHECK (joint_count > 0),
+  frame_count {INT} NOT NULL CHECK (frame_count >= 0),
+  data {BLOB} NOT NULL
+){STRICT})",
+           "CREATE INDEX trials_by_session ON trials(session_id)",
+       }},
+      {3,
+       {
+           R"(CREATE TABLE questionnaire_responses (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  session_id {INT} REFERENCES sessions(id),
+  instrument {TEXT} NOT NULL,
+  instrument_version {TEXT} NOT NULL,
+  answered_at_ms {INT} NOT NULL
+){STRICT})",
+           "CREATE INDEX questionnaire_responses_by_patient ON questionnaire_responses(patient_id)",
+           R"(CREATE TABLE questionnaire_answers (
+  response_id {INT} NOT NULL REFERENCES questionnaire_responses(id),
+  item {TEXT} NOT NULL,
+  value {REAL} NOT NULL,
+  PRIMARY KEY (response_id, item)
+){STRICT})",
+           R"(CREATE TABLE questionnaire_scores (
+  response_id {INT} NOT NULL REFERENCES questionnaire_responses(id),
+  scale {TEXT} NOT NULL,
+  score {REAL} NOT NULL,
+  PRIMARY KEY (response_id, scale)
+){STRICT})",
+           R"(CREATE TABLE clinical_assessments (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  instrument {TEXT} NOT NULL
+    CHECK (instrument IN ('fugl_meyer_ue', 'arat', 'box_and_block')),
+  side {TEXT} NOT NULL CHECK (side IN ('left', 'right')),
+  score {REAL} NOT NULL CHECK (score >= 0),
+  items {TEXT} NOT NULL DEFAULT '',
+  assessed_at_ms {INT} NOT NULL
+){STRICT})",
+           "CREATE INDEX clinical_assessments_by_patient ON clinical_assessments(patient_id)",
+           "ALTER TABLE patients ADD COLUMN height_m {REAL} "
+           "CHECK (height_m IS NULL OR (height_m > 0.5 AND height_m < 2.5))",
+       }},
+  };
+  return list;
+}
+
+Result<int> read_version(const Database& db) {
+  auto q = detail::run(db, db.dialect().read_version(), {}, "schema version");
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next())
+    return make_error("schema version: no value");
+  return q.value().value(0).toInt();
+}
+
+}  // namespace
+
+int latest_schema_version() {
+  return migrations().back().version;
+}
+
+Status migrate(const Database& db, int target_version) {
+  const std::string where = db.location().describe();
+  if (target_version < 0 || target_version > latest_schema_version()) {
+    return make_error(where + ": cannot migrate to unknown schema version " +
+                      std::to_string(target_version));
+  }
+  for (const std::string& sql : db.dialect().version_store_setup()) {
+    if (Status s = detail::run_plain(db, sql, where + ": schema version store"); !s)
+      return s;
+  }
+  for (const Migration& m : migrations()) {
+    if (m.version > target_version)
+      break;
+    const std::string step = where + ": migration to schema version " + std::to_string(m.version);
+    auto tx = detail::WriteTransaction::begin(db, step);
+    if (!tx)
+      return make_error(tx.error());
+    if (const std::string lock = db.dialect().lock_for_migration(); !lock.empty()) {
+      if (Status s = detail::run_plain(db, lock, step); !s)
+        return s;
+    }
+    // Read inside the transaction: another process may have migrated meanwhile.
+    const auto current = read_version(db);
+    if (!current)
+      return make_error(step + ": " + current.error());
+    if (current.value() > latest_schema_version()) {
+      return make_error(where + ": schema version " + std::to_string(current.value()) +
+                        " is newer than this build supports (" +
+                        std::to_string(latest_schema_version()) + ")");
+    }
+    if (current.value() >= m.version)
+      continue;
+    if (current.value() != m.version - 1) {
+      return make_error(step + ": found version " + std::to_string(current.value()) +
+                        ", expected " + std::to_string(m.version - 1));
+    }
+    for (const char* ddl : m.ddl) {
+      if (Status s = detail::run_plain(db, db.dialect().expand_ddl(ddl), step); !s)
+        return s;
+    }
+    if (m.audit_guard) {
+      for (const std::string& sql : db.dialect().append_only_guard("audit_log")) {
+        if (Status s = detail::run_plain(db, sql, step + ": audit_log guard"); !s)
+          return s;
+      }
+    }
+    if (Status s = detail::run_plain(db, db.dialect().write_version(m.version), step); !s) {
+      return s;
+    }
+    if (Status s = tx.value().commit(); !s)
+      return s;
+  }
+  return {};
+}
+
+}  // namespace egoreach::db

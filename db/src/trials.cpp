@@ -1,0 +1,249 @@
+#include "egoreach/db/trials.h"
+
+#include <cmath>
+
+#include <QByteArray>
+
+#include "egoreach/db/audit_log.h"
+#include "egoreach/db/motion_format.h"
+#include "sql.h"
+
+namespace egoreach::db {
+
+namespace {
+
+constexpr const char* kColumns =
+    "t.id, t.session_id, t.trial_index, t.started_at_ms, t.ended_at_ms, t.target_x_m, "
+    "t.target_y_m, t.target_z_m, t.gain_db, t.success, t.movement_time_s, t.peak_speed_m_s, "
+    "t.path_length_ratio, t.sparc, t.ldlj, t.detected";
+
+Trial read_trial(const QSqlQuery& r) {
+  Trial t;
+  t.id = r.value(0).toLongLong();
+  TrialRecord& x = t.record;
+  x.session_id = r.value(1).toLongLong();
+  x.trial_index = r.value(2).toInt();
+  x.started_at_ms = r.value(3).toLongLong();
+  x.ended_at_ms = r.value(4).toLongLong();
+  x.target_pos_world_m = {r.value(5).toDouble(), r.value(6).toDouble(), r.value(7).toDouble()};
+  x.gain_db = r.value(8).toDouble();
+  x.success = r.value(9).toLongLong() != 0;
+  x.movement_time_s = detail::opt_real(r.value(10));
+  x.peak_speed_m_s = detail::opt_real(r.value(11));
+  x.path_length_ratio = detail::opt_real(r.value(12));
+  x.sparc = detail::opt_real(r.value(13));
+  x.ldlj = detail::opt_real(r.value(14));
+  if (!r.value(15).isNull())
+    x.detected = r.value(15).toLongLong() != 0;
+  return t;
+}
+
+// The patient and status of a session, for the role check.
+Result<std::pair<std::int64_t, std::string>> session_owner(const Database& db,
+                                                           std::int64_t session_id,
+                                                           std::string_view where) {
+  auto q = detail::run(db, "SELECT patient_id, status FROM sessions WHERE id = ?",
+                       {QVariant(static_cast<qlonglong>(session_id))}, where);
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next()) {
+    return make_error(std::string(where) + ": no session " + std::to_string(session_id));
+  }
+  auto out = std::make_pair(static_cast<std::int64_t>(q.value().value(0).toLongLong()),
+                            detail::str(q.value().value(1).toString()));
+  q.value().finish();
+  return out;
+}
+
+bool finite_or_empty(const std::optional<double>& v) {
+  return !v || std::isfinite(*v);
+}
+
+}  // namespace
+
+Status validate_trial(const TrialRecord& t) {
+  const std::string where = "trial " + std::to_string(t.trial_index) + " of session " +
+                            std::to_string(t.session_id) + ": ";
+  if (t.trial_index < 0)
+    return make_error(where + "field trial_index is negative");
+  if (t.ended_at_ms < t.started_at_ms)
+    return make_error(where + "field ended_at_ms is before started_at_ms");
+  if (!std::isfinite(t.gain_db))
+    return make_error(where + "field gain_db is not finite");
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(t.target_pos_world_m[i]))
+      return make_error(where + "field target_pos_world_m is not finite");
+  }
+  if (!finite_or_empty(t.movement_time_s) || (t.movement_time_s && *t.movement_time_s < 0)) {
+    return make_error(where + "field movement_time_s must be finite and >= 0");
+  }
+  if (!finite_or_empty(t.peak_speed_m_s) || (t.peak_speed_m_s && *t.peak_speed_m_s < 0)) {
+    return make_error(where + "field peak_speed_m_s must be finite and >= 0");
+  }
+  if (!finite_or_empty(t.path_length_ratio) ||
+      (t.path_length_ratio && *t.path_length_ratio < 1.0)) {
+    return make_error(where + "field path_length_ratio must be finite and >= 1");
+  }
+  if (!finite_or_empty(t.sparc) || !finite_or_empty(t.ldlj)) {
+    return make_error(where + "fields sparc and ldlj must be finite");
+  }
+  return {};
+}
+
+Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRecord& trial,
+                                             const std::optional<MotionBlob>& motion) {
+  if (Status s = validate_trial(trial); !s)
+    return make_error(s.error());
+  const std::string where = "table trials: commit";
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  auto owner = session_owner(db_, trial.session_id, where);
+  if (!owner)
+    return make_error(owner.error());
+  if (Status s = require_patient_access(who, owner.value().first, "record a trial"); !s) {
+    return make_error(s.error());
+  }
+  if (owner.value().second != "active") {
+    return make_error(where + ": session " + std::to_string(trial.session_id) + " is " +
+                      owner.value().second + ", not active");
+  }
+  auto id = detail::insert_returning_id(
+      db_,
+      "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, target_x_m, "
+      "target_y_m, target_z_m, gain_db, success, movement_time_s, peak_speed_m_s, "
+      "path_length_ratio, sparc, ldlj, detected) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?)",
+      {QVariant(static_cast<qlonglong>(trial.session_id)), QVariant(trial.trial_index),
+       QVariant(static_cast<qlonglong>(trial.started_at_ms)),
+       QVariant(static_cast<qlonglong>(trial.ended_at_ms)), QVariant(trial.target_pos_world_m.x),
+       QVariant(trial.target_pos_world_m.y), QVariant(trial.target_pos_world_m.z),
+       QVariant(trial.gain_db), QVariant(trial.success ? 1 : 0), detail::opt(trial.movement_time_s),
+       detail::opt(trial.peak_speed_m_s), detail::opt(trial.path_length_ratio),
+       detail::opt(trial.sparc), detail::opt(trial.ldlj),
+       trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int()},
+      where);
+  if (!id)
+    return make_error(id.error());
+  if (motion) {
+    auto m = detail::run(
+        db_,
+        "INSERT INTO motion_recordings (trial_id, format_version, joint_count, frame_count, data) "
+        "VALUES (?, ?, ?, ?, ?)",
+        {QVariant(static_cast<qlonglong>(id.value())),
+         QVariant(static_cast<int>(kMotionFormatVersion)), QVariant(motion->joint_count),
+         QVariant(motion->frame_count),
+         QVariant(QByteArray(motion->bytes.data(), static_cast<qsizetype>(motion->bytes.size())))},
+        "table motion_recordings: commit");
+    if (!m)
+      return make_error(m.error());
+  }
+  AuditLog audit(db_);
+  if (Status s = audit.append(who, "insert", "trials", id.value(), owner.value().first,
+                              "trial " + std::to_string(trial.trial_index) + " of session " +
+                                  std::to_string(trial.session_id));
+      !s) {
+    return make_error(s.error());
+  }
+  if (Status s = tx.value().commit(); !s)
+    return make_error(s.error());
+  return id.value();
+}
+
+Result<std::vector<Trial>> TrialRepository::list_for_session(const Principal& who,
+                                                             std::int64_t session_id) const {
+  const std::string where = "table trials: list";
+  auto owner = session_owner(db_, session_id, where);
+  if (!owner)
+    return make_error(owner.error());
+  if (Status s = require_patient_access(who, owner.value().first, "read the trials"); !s) {
+    return make_error(s.error());
+  }
+  auto q = detail::run(db_,
+                       std::string("SELECT ") + kColumns +
+                           " FROM trials t WHERE t.session_id = ? ORDER BY t.trial_index",
+                       {QVariant(static_cast<qlonglong>(session_id))}, where);
+  if (!q)
+    return make_error(q.error());
+  std::vector<Trial> out;
+  while (q.value().next())
+    out.push_back(read_trial(q.value()));
+  return out;
+}
+
+Result<std::vector<Trial>> TrialRepository::list_for_patient(const Principal& who,
+                                                             std::int64_t patient_id) const {
+  if (Status s = require_patient_access(who, patient_id, "read the trials"); !s) {
+    return make_error(s.error());
+  }
+  auto q = detail::run(db_,
+                       std::string("SELECT ") + kColumns +
+                           " FROM trials t JOIN sessions s ON s.id = t.session_id "
+                           "WHERE s.patient_id = ? ORDER BY s.started_at_ms, s.id, t.trial_index",
+                       {QVariant(static_cast<qlonglong>(patient_id))}, "table trials: list");
+  if (!q)
+    return make_error(q.error());
+  std::vector<Trial> out;
+  while (q.value().next())
+    out.push_back(read_trial(q.value()));
+  return out;
+}
+
+Result<std::optional<MotionBlob>> TrialRepository::motion(const Principal& who,
+                                                          std::int64_t trial_id) const {
+  const std::string where = "table motion_recordings: read";
+  auto q = detail::run(db_,
+                       "SELECT s.patient_id, m.joint_count, m.frame_count, m.data FROM trials t "
+                       "JOIN sessions s ON s.id = t.session_id "
+                       "LEFT JOIN motion_recordings m ON m.trial_id = t.id WHERE t.id = ?",
+                       {QVariant(static_cast<qlonglong>(trial_id))}, where);
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next())
+    return make_error(where + ": no trial " + std::to_string(trial_id));
+  if (Status s = require_patient_access(who, q.value().value(0).toLongLong(), "read the motion");
+      !s) {
+    return make_error(s.error());
+  }
+  if (q.value().value(1).isNull())
+    return std::optional<MotionBlob>();
+  MotionBlob blob;
+  blob.joint_count = q.value().value(1).toInt();
+  blob.frame_count = q.value().value(2).toInt();
+  const QByteArray bytes = q.value().value(3).toByteArray();
+  blob.bytes.assign(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+  return std::optional<MotionBlob>(std::move(blob));
+}
+
+Result<std::vector<SessionProgress>> TrialRepository::progress(const Principal& who,
+                                                               std::int64_t patient_id) const {
+  if (Status s = require_patient_access(who, patient_id, "read the progress"); !s) {
+    return make_error(s.error());
+  }
+  auto q = detail::run(
+      db_,
+      "SELECT s.id, s.started_at_ms, s.game, COUNT(t.id), AVG(t.success), AVG(t.gain_db), "
+      "AVG(t.peak_speed_m_s), AVG(t.movement_time_s) FROM sessions s "
+      "LEFT JOIN trials t ON t.session_id = s.id WHERE s.patient_id = ? "
+      "GROUP BY s.id, s.started_at_ms, s.game ORDER BY s.started_at_ms, s.id",
+      {QVariant(static_cast<qlonglong>(patient_id))}, "table trials: progress");
+  if (!q)
+    return make_error(q.error());
+  std::vector<SessionProgress> out;
+  while (q.value().next()) {
+    const QSqlQuery& r = q.value();
+    SessionProgress p;
+    p.session_id = r.value(0).toLongLong();
+    p.started_at_ms = r.value(1).toLongLong();
+    p.game = detail::str(r.value(2).toString());
+    p.trial_count = r.value(3).toLongLong();
+    p.success_rate = r.value(4).isNull() ? 0.0 : r.value(4).toDouble();
+    p.mean_gain_db = detail::opt_real(r.value(5));
+    p.mean_peak_speed_m_s = detail::opt_real(r.value(6));
+    p.mean_movement_time_s = detail::opt_real(r.value(7));
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace egoreach::db

@@ -1,0 +1,4 @@
+# Tests of core/metrics (label core).
+foreach(unit reach_metrics smoothness)
+  egoreach_add_test(test_${unit} SOURCES test_${unit}.cpp LIBRARIES egoreach::core LABEL core)
+endforeach()

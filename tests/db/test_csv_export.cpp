@@ -1,0 +1,189 @@
+// CSV export: parsed back by an independent RFC 4180 reader, every value equals what was
+// stored; quoting survives commas, quotes and line breaks; pseudonymised by default.
+#include <QtTest>
+
+#include "db_test_support.h"
+#include "egoreach/db/assessments.h"
+#include "egoreach/db/csv_export.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/questionnaires.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/staircase_runs.h"
+#include "egoreach/db/trials.h"
+
+using namespace egoreach;
+using namespace egoreach::db;
+using namespace egoreach::db::testing;
+
+class TestCsvExport : public QObject {
+  Q_OBJECT
+ private slots:
+  void field_quoting_follows_rfc4180();
+  void export_round_trips_through_a_parser();
+  void kiosk_cannot_export();
+};
+
+namespace {
+
+using Rows = std::vector<std::vector<std::string>>;
+
+// A reader written from RFC 4180 section 2, independent of the writer.
+Rows parse_csv(const std::string& text) {
+  Rows rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, field_started = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"' && !field_started) {
+      quoted = field_started = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+      field_started = false;
+    } else if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
+      row.push_back(field);
+      rows.push_back(row);
+      row.clear();
+      field.clear();
+      field_started = false;
+      ++i;
+    } else {
+      field += c;
+      field_started = true;
+    }
+  }
+  if (!row.empty() || !field.empty()) {
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::map<std::string, std::string> as_map(const Rows& rows, std::size_t r) {
+  std::map<std::string, std::string> m;
+  for (std::size_t c = 0; c < rows[0].size(); ++c)
+    m[rows[0][c]] = rows[r].at(c);
+  return m;
+}
+
+}  // namespace
+
+void TestCsvExport::field_quoting_follows_rfc4180() {
+  QCOMPARE(csv_field("plain"), std::string("plain"));
+  QCOMPARE(csv_field("a,b"), std::string("\"a,b\""));
+  QCOMPARE(csv_field("say \"hi\""), std::string("\"say \"\"hi\"\"\""));
+  QCOMPARE(csv_field("two\nlines"), std::string("\"two\nlines\""));
+  QCOMPARE(csv_field(""), std::string(""));
+}
+
+void TestCsvExport::export_round_trips_through_a_parser() {
+  ScratchDatabase scratch(Backend::kSqlite);
+  auto opened = Database::open(scratch.location());
+  QVERIFY(opened.ok());
+  const Database& db = opened.value();
+  PatientData pd;
+  pd.pseudonym = "Doe, \"J\"\nsecond line";
+  pd.full_name = "Jane Doe";
+  const std::int64_t p = PatientRepository(db).create(therapist(), pd).value();
+  SessionRepository sessions(db);
+  auto s = sessions.start(therapist(), p, std::nullopt, "reach, targets", 1'700'000'000'000);
+  QVERIFY(s.ok());
+  TrialRecord t;
+  t.session_id = s.value().id;
+  t.trial_index = 0;
+  t.started_at_ms = 1'700'000'001'000;
+  t.ended_at_ms = 1'700'000'002'500;
+  t.target_pos_world_m = {0.1, 1.25, -0.3};
+  t.gain_db = 2.75;
+  t.success = true;
+  t.movement_time_s = 1.5;
+  t.peak_speed_m_s = 0.8125;
+  t.sparc = -1.625;
+  QVERIFY(TrialRepository(db).commit(therapist(), t).ok());
+  t.trial_index = 1;
+  t.success = false;
+  t.peak_speed_m_s.reset();
+  t.detected = true;
+  QVERIFY(TrialRepository(db).commit(therapist(), t).ok());
+  QVERIFY(
+      sessions.finish(therapist(), s.value(), SessionStatus::kCompleted, 1'700'000'100'000).ok());
+  QuestionnaireResponseData q;
+  q.patient_id = p;
+  q.instrument = "sus";
+  q.instrument_version = "1.0";
+  q.scores = {{"total", 72.5}};
+  QVERIFY(QuestionnaireRepository(db).create(therapist(), q).ok());
+  QVERIFY(AssessmentRepository(db).create(therapist(), {p, "box_and_block", "right", 31, ""}).ok());
+  StaircaseRunData sr;
+  sr.patient_id = p;
+  sr.jnd_db = 4.25;
+  QVERIFY(StaircaseRunRepository(db).create(therapist(), sr).ok());
+
+  auto csv = export_patient_csv(db, therapist(), p);
+  QVERIFY2(csv.ok(), csv.ok() ? "" : csv.error().c_str());
+  const Rows sess = parse_csv(csv.value().sessions);
+  QCOMPARE(sess.size(), std::size_t{2});
+  auto s0 = as_map(sess, 1);
+  QCOMPARE(s0["pseudonym"], pd.pseudonym);
+  QCOMPARE(s0["game"], std::string("reach, targets"));
+  QCOMPARE(s0["status"], std::string("completed"));
+  // 1,700,000,000,000 ms after the epoch is 2023-11-14 22:13:20 UTC.
+  QCOMPARE(s0["started_at"], std::string("2023-11-14T22:13:20.000Z"));
+  QCOMPARE(s0.count("full_name"), std::size_t{0});  // pseudonymised by default
+  QVERIFY(csv.value().sessions.find("Jane") == std::string::npos);
+
+  const Rows trials = parse_csv(csv.value().trials);
+  QCOMPARE(trials.size(), std::size_t{3});
+  for (const auto& row : trials)
+    QCOMPARE(row.size(), trials[0].size());
+  auto t0 = as_map(trials, 1), t1 = as_map(trials, 2);
+  QCOMPARE(std::stod(t0["gain_db"]), 2.75);
+  QCOMPARE(std::stod(t0["target_y_m"]), 1.25);
+  QCOMPARE(std::stod(t0["peak_speed_m_s"]), 0.8125);
+  QCOMPARE(std::stod(t0["sparc"]), -1.625);
+  QCOMPARE(t0["success"], std::string("1"));
+  QCOMPARE(t0["detected"], std::string(""));
+  QCOMPARE(t1["success"], std::string("0"));
+  QCOMPARE(t1["peak_speed_m_s"], std::string(""));
+  QCOMPARE(t1["detected"], std::string("1"));
+  QCOMPARE(t1["ldlj"], std::string(""));
+
+  const Rows scores = parse_csv(csv.value().scores);
+  QCOMPARE(scores.size(), std::size_t{4});
+  std::map<std::string, std::map<std::string, std::string>> by_kind;
+  for (std::size_t r = 1; r < scores.size(); ++r)
+    by_kind[scores[r][1]] = as_map(scores, r);
+  QCOMPARE(std::stod(by_kind["questionnaire"]["score"]), 72.5);
+  QCOMPARE(by_kind["clinical_assessment"]["unit"], std::string("blocks/min"));
+  QCOMPARE(std::stod(by_kind["jnd"]["score"]), 4.25);
+  QCOMPARE(by_kind["jnd"]["unit"], std::string("dB"));
+
+  auto identified = export_patient_csv(db, therapist(), p, true);
+  QVERIFY(identified.ok());
+  QCOMPARE(as_map(parse_csv(identified.value().trials), 1)["full_name"], std::string("Jane Doe"));
+}
+
+void TestCsvExport::kiosk_cannot_export() {
+  ScratchDatabase scratch(Backend::kSqlite);
+  auto db = Database::open(scratch.location());
+  QVERIFY(db.ok());
+  const std::int64_t p =
+      PatientRepository(db.value()).create(therapist(), patient_named("K")).value();
+  auto r = export_patient_csv(db.value(), kiosk(p), p);
+  QVERIFY(!r.ok());
+  QVERIFY(r.error().find("permission denied") != std::string::npos);
+  QVERIFY(!export_patient_csv(db.value(), therapist(), p + 1).ok());
+}
+
+QTEST_GUILESS_MAIN(TestCsvExport)
+#include "test_csv_export.moc"

@@ -1,0 +1,333 @@
+// The repositories against every backend: SQLite always, PostgreSQL when
+// EGOREACH_TEST_PGSQL names a server. Values round-trip exactly, aggregates match sums
+// worked out by hand, bad input is refused naming the field, and a session abandoned by
+// its process is marked interrupted by the next open with its trials intact.
+#include <QtTest>
+
+#include "db_test_support.h"
+#include "egoreach/db/assessments.h"
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
+#include "egoreach/db/questionnaires.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/staircase_runs.h"
+#include "egoreach/db/trials.h"
+
+using namespace egoreach;
+using namespace egoreach::db;
+using namespace egoreach::db::testing;
+
+Q_DECLARE_METATYPE(egoreach::db::Backend)
+
+class TestRepositories : public QObject {
+  Q_OBJECT
+ private slots:
+  void patients_round_trip_data() { backends(); }
+  void patients_round_trip();
+  void programs_keep_one_active_and_check_limits_data() { backends(); }
+  void programs_keep_one_active_and_check_limits();
+  void trials_commit_list_and_progress_data() { backends(); }
+  void trials_commit_list_and_progress();
+  void calibrations_staircases_questionnaires_assessments_data() { backends(); }
+  void calibrations_staircases_questionnaires_assessments();
+  void abandoned_session_is_marked_interrupted_data() { backends(); }
+  void abandoned_session_is_marked_interrupted();
+
+ private:
+  static void backends() {
+    QTest::addColumn<Backend>("backend");
+    QTest::newRow("sqlite") << Backend::kSqlite;
+    QTest::newRow("postgresql") << Backend::kPostgres;
+  }
+};
+
+#define OPEN_SCRATCH(db_var)                                                                   \
+  QFETCH(Backend, backend);                                                                    \
+  ScratchDatabase scratch(backend);                                                            \
+  EGOREACH_REQUIRE_BACKEND(scratch);                                                           \
+  auto db_var##_result = Database::open(scratch.location());                                   \
+  QVERIFY2(db_var##_result.ok(), db_var##_result.ok() ? "" : db_var##_result.error().c_str()); \
+  const Database& db_var = db_var##_result.value()
+
+namespace {
+ProgramData program(std::int64_t patient, double gain) {
+  ProgramData p;
+  p.patient_id = patient;
+  p.name = "plan";
+  p.games = {"reach-targets", "fruit-picking"};
+  p.sessions_per_week = 4;
+  p.trials_per_session = 30;
+  p.gain_policy = "below_jnd";
+  p.gain_db = gain;
+  p.min_gain_db = 0.0;
+  p.max_gain_db = 6.0;
+  return p;
+}
+
+TrialRecord trial(std::int64_t session, int index, double gain, bool success, double speed,
+                  double time_s) {
+  TrialRecord t;
+  t.session_id = session;
+  t.trial_index = index;
+  t.started_at_ms = 1000 + index * 10000;
+  t.ended_at_ms = t.started_at_ms + static_cast<std::int64_t>(time_s * 1000);
+  t.target_pos_world_m = {0.125, 1.25, -0.375};
+  t.gain_db = gain;
+  t.success = success;
+  t.movement_time_s = time_s;
+  t.peak_speed_m_s = speed;
+  t.path_length_ratio = 1.25;
+  t.sparc = -1.5;
+  t.detected = index % 2 == 0;
+  return t;
+}
+}  // namespace
+
+void TestRepositories::patients_round_trip() {
+  OPEN_SCRATCH(db);
+  PatientRepository patients(db);
+  PatientData d;
+  d.pseudonym = "P-042";
+  d.full_name = "Jeanne Dupont";
+  d.birth_year = 1951;
+  d.sex = "female";
+  d.handedness = "left";
+  d.affected_side = "right";
+  d.height_m = 1.625;
+  d.notes = "line one\nline two, with \"quotes\"";
+  auto id = patients.create(therapist(), d);
+  QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
+  auto back = patients.get(therapist(), id.value());
+  QVERIFY(back.ok());
+  const PatientData& b = back.value().data;
+  QCOMPARE(b.pseudonym, d.pseudonym);
+  QCOMPARE(b.full_name.value(), d.full_name.value());
+  QCOMPARE(b.birth_year.value(), 1951);
+  QCOMPARE(b.sex, d.sex);
+  QCOMPARE(b.handedness, d.handedness);
+  QCOMPARE(b.affected_side, d.affected_side);
+  QCOMPARE(b.height_m.value(), 1.625);
+  QCOMPARE(b.notes, d.notes);
+  // Optional fields stay empty.
+  auto bare = patients.create(therapist(), patient_named("P-001"));
+  QVERIFY(bare.ok());
+  QVERIFY(!patients.get(therapist(), bare.value()).value().data.birth_year.has_value());
+  QVERIFY(!patients.get(therapist(), bare.value()).value().data.height_m.has_value());
+  // The list is ordered by pseudonym.
+  auto list = patients.list(therapist());
+  QVERIFY(list.ok());
+  QCOMPARE(list.value().size(), std::size_t{2});
+  QCOMPARE(list.value()[0].pseudonym, std::string("P-001"));
+  QCOMPARE(list.value()[1].affected_side, std::string("right"));
+  // Bad input names the field; duplicates are refused.
+  PatientData bad = d;
+  bad.pseudonym = "P-x";
+  bad.handedness = "sideways";
+  auto r = patients.create(therapist(), bad);
+  QVERIFY(!r.ok());
+  QVERIFY2(r.error().find("handedness") != std::string::npos, r.error().c_str());
+  bad.handedness = "left";
+  bad.height_m = 3.5;
+  r = patients.create(therapist(), bad);
+  QVERIFY(!r.ok() && r.error().find("height_m") != std::string::npos);
+  r = patients.create(therapist(), d);
+  QVERIFY(!r.ok());
+  QVERIFY2(r.error().find("already used") != std::string::npos, r.error().c_str());
+  QVERIFY(!patients.get(therapist(), 999).ok());
+  QCOMPARE(patients.list(therapist()).value().size(), std::size_t{2});
+}
+
+void TestRepositories::programs_keep_one_active_and_check_limits() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  ProgramRepository programs(db);
+  const std::int64_t first = programs.create(therapist(), program(p, 2.0)).value();
+  const std::int64_t second = programs.create(therapist(), program(p, 3.5)).value();
+  auto active = programs.active_for_patient(therapist(), p);
+  QVERIFY(active.ok() && active.value().has_value());
+  QCOMPARE(active.value()->id, second);
+  QCOMPARE(active.value()->data.gain_db, 3.5);
+  QCOMPARE(active.value()->data.games,
+           (std::vector<std::string>{"reach-targets", "fruit-picking"}));
+  QCOMPARE(active.value()->data.sessions_per_week, 4);
+  QVERIFY(!programs.get(therapist(), first).value().data.active);
+  // A gain outside the safety limits is refused, and so is a game name with a comma.
+  auto r = programs.create(therapist(), program(p, 7.0));
+  QVERIFY(!r.ok());
+  QVERIFY2(r.error().find("safety limits") != std::string::npos, r.error().c_str());
+  ProgramData comma = program(p, 1.0);
+  comma.games = {"a,b"};
+  QVERIFY(!programs.create(therapist(), comma).ok());
+  QCOMPARE(programs.list_for_patient(therapist(), p).value().size(), std::size_t{2});
+  QCOMPARE(programs.active_for_patient(therapist(), p).value()->id, second);
+}
+
+void TestRepositories::trials_commit_list_and_progress() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  const std::int64_t prog = ProgramRepository(db).create(therapist(), program(p, 2.0)).value();
+  SessionRepository sessions(db);
+  TrialRepository trials(db);
+  auto s1 = sessions.start(therapist(), p, prog, "reach-targets", 5000);
+  QVERIFY2(s1.ok(), s1.ok() ? "" : s1.error().c_str());
+  // Session 1: gains 1, 2, 3 dB; successes 1, 0, 1; peak speeds 0.5, 0.7, 0.9 m/s;
+  // times 1, 2, 3 s. By hand: success rate 2/3, mean gain 2, mean speed 0.7, mean time 2.
+  const double gains[] = {1, 2, 3}, speeds[] = {0.5, 0.7, 0.9}, times[] = {1, 2, 3};
+  const bool ok[] = {true, false, true};
+  for (int i = 0; i < 3; ++i) {
+    auto id =
+        trials.commit(therapist(), trial(s1.value().id, i, gains[i], ok[i], speeds[i], times[i]));
+    QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
+  }
+  // The same index twice is refused and stores nothing.
+  QVERIFY(!trials.commit(therapist(), trial(s1.value().id, 1, 9, true, 1, 1)).ok());
+  // A motion recording is stored with its trial, byte for byte.
+  MotionBlob blob{
+      2, 1, std::string("EGMO\x01\x00\x02\x00\x01\x00\x00\x00", 12) + std::string(48, '\x7f')};
+  auto with_motion = trials.commit(therapist(), trial(s1.value().id, 3, 3, true, 0.7, 2), blob);
+  QVERIFY(with_motion.ok());
+  QVERIFY(sessions.finish(therapist(), s1.value(), SessionStatus::kCompleted, 99000).ok());
+  // A finished session takes no more trials.
+  auto late = trials.commit(therapist(), trial(s1.value().id, 4, 1, true, 1, 1));
+  QVERIFY(!late.ok());
+  QVERIFY2(late.error().find("not active") != std::string::npos, late.error().c_str());
+
+  auto listed = trials.list_for_session(therapist(), s1.value().id);
+  QVERIFY(listed.ok());
+  QCOMPARE(listed.value().size(), std::size_t{4});
+  const TrialRecord& t1 = listed.value()[1].record;
+  QCOMPARE(t1.trial_index, 1);
+  QCOMPARE(t1.gain_db, 2.0);
+  QCOMPARE(t1.success, false);
+  QCOMPARE(t1.peak_speed_m_s.value(), 0.7);
+  QCOMPARE(t1.target_pos_world_m.z, -0.375);
+  QCOMPARE(t1.detected.value(), false);
+  QVERIFY(!t1.ldlj.has_value());
+  auto m = trials.motion(therapist(), with_motion.value());
+  QVERIFY(m.ok() && m.value().has_value());
+  QCOMPARE(m.value()->bytes, blob.bytes);
+  QCOMPARE(m.value()->joint_count, 2);
+  QVERIFY(!trials.motion(therapist(), listed.value()[0].id).value().has_value());
+
+  auto s2 = sessions.start(therapist(), p, std::nullopt, "fruit-picking", 200000);
+  QVERIFY(s2.ok());
+  auto progress = trials.progress(therapist(), p);
+  QVERIFY(progress.ok());
+  QCOMPARE(progress.value().size(), std::size_t{2});
+  const SessionProgress& first = progress.value()[0];
+  // Four trials with the motion one (gain 3, success, speed 0.7, time 2): success 3/4,
+  // mean gain (1+2+3+3)/4 = 2.25, mean speed (0.5+0.7+0.9+0.7)/4 = 0.7, time 2.
+  QCOMPARE(first.trial_count, std::int64_t{4});
+  QVERIFY(std::abs(first.success_rate - 0.75) < 1e-12);
+  QVERIFY(std::abs(*first.mean_gain_db - 2.25) < 1e-12);
+  QVERIFY(std::abs(*first.mean_peak_speed_m_s - 0.7) < 1e-12);
+  QVERIFY(std::abs(*first.mean_movement_time_s - 2.0) < 1e-12);
+  QCOMPARE(progress.value()[1].trial_count, std::int64_t{0});
+  QVERIFY(!progress.value()[1].mean_gain_db.has_value());
+  auto all = sessions.list_for_patient(therapist(), p);
+  QCOMPARE(all.value()[0].status, SessionStatus::kCompleted);
+  QCOMPARE(all.value()[0].ended_at_ms.value(), std::int64_t{99000});
+  QCOMPARE(all.value()[1].status, SessionStatus::kActive);
+  // Bad values name the field.
+  TrialRecord bad = trial(s2.value().id, 0, 1, true, -1, 1);
+  auto r = trials.commit(therapist(), bad);
+  QVERIFY(!r.ok() && r.error().find("peak_speed_m_s") != std::string::npos);
+  bad = trial(s2.value().id, 0, std::nan(""), true, 1, 1);
+  QVERIFY(!trials.commit(therapist(), bad).ok());
+  QVERIFY(!trials.commit(therapist(), trial(424242, 0, 1, true, 1, 1)).ok());
+  QVERIFY(sessions.finish(therapist(), s2.value(), SessionStatus::kAborted).ok());
+}
+
+void TestRepositories::calibrations_staircases_questionnaires_assessments() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  CalibrationRepository cal(db);
+  QVERIFY(cal.create(therapist(), {p, 0.38, 0.58, 0.6, 1.55, 4.0, "old"}, 100).ok());
+  QVERIFY(cal.create(therapist(), {p, 0.39, 0.59, 0.61, 1.56, std::nullopt, "new"}, 200).ok());
+  auto latest = cal.latest(therapist(), p);
+  QVERIFY(latest.ok() && latest.value().has_value());
+  QCOMPARE(latest.value()->data.body_model, std::string("new"));
+  QVERIFY(!latest.value()->data.jnd_db.has_value());
+  auto bad_cal = cal.create(therapist(), {p, 0.38, 2.0, 0.6, 1.55, 4.0, ""});
+  QVERIFY(!bad_cal.ok() && bad_cal.error().find("left_arm_length_m") != std::string::npos);
+
+  StaircaseRunRepository runs(db);
+  StaircaseRunData sr;
+  sr.patient_id = p;
+  sr.method = "updown";
+  sr.jnd_db = 4.375;
+  sr.se_db = 0.25;
+  sr.steps = {{9.0, true}, {8.5, true}, {8.0, false}, {0.1 + 0.2, true}};
+  QVERIFY(runs.create(therapist(), sr).ok());
+  auto listed = runs.list_for_patient(therapist(), p);
+  QVERIFY(listed.ok());
+  QCOMPARE(listed.value().size(), std::size_t{1});
+  QCOMPARE(listed.value()[0].data.jnd_db, 4.375);
+  QCOMPARE(listed.value()[0].data.steps.size(), std::size_t{4});
+  QCOMPARE(listed.value()[0].data.steps[2].answered_yes, false);
+  QCOMPARE(listed.value()[0].data.steps[3].level_db, 0.1 + 0.2);  // exact, 17 digits
+  sr.method = "guess";
+  QVERIFY(!runs.create(therapist(), sr).ok());
+
+  QuestionnaireRepository q(db);
+  QuestionnaireResponseData resp;
+  resp.patient_id = p;
+  resp.instrument = "sus";
+  resp.instrument_version = "1.0";
+  // SUS: odd items 5, even items 1 -> 2.5 * (5 * 4 + 5 * 4) = 100.
+  for (int i = 1; i <= 10; ++i)
+    resp.answers["q" + std::to_string(i)] = i % 2 == 1 ? 5 : 1;
+  resp.scores["total"] = 100;
+  QVERIFY(q.create(therapist(), resp).ok());
+  auto responses = q.list_for_patient(therapist(), p);
+  QVERIFY(responses.ok());
+  QCOMPARE(responses.value().size(), std::size_t{1});
+  QCOMPARE(responses.value()[0].data.answers, resp.answers);
+  QCOMPARE(responses.value()[0].data.scores.at("total"), 100.0);
+
+  AssessmentRepository a(db);
+  QVERIFY(a.create(therapist(), {p, "fugl_meyer_ue", "left", 66, "a1=2"}).ok());
+  auto over = a.create(therapist(), {p, "fugl_meyer_ue", "left", 67, ""});
+  QVERIFY(!over.ok() && over.error().find("0.000000..66.000000") != std::string::npos);
+  QVERIFY(!a.create(therapist(), {p, "arat", "left", 58, ""}).ok());
+  QVERIFY(!a.create(therapist(), {p, "mmse", "left", 5, ""}).ok());
+  QVERIFY(!a.create(therapist(), {p, "arat", "middle", 5, ""}).ok());
+  QCOMPARE(a.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+}
+
+void TestRepositories::abandoned_session_is_marked_interrupted() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  SessionRepository sessions(db);
+  auto running = sessions.start(therapist(), p, std::nullopt, "reach-targets", 1000);
+  QVERIFY(running.ok());
+  QVERIFY(
+      TrialRepository(db).commit(therapist(), trial(running.value().id, 0, 1, true, 1, 2)).ok());
+  {
+    // Another open while the session's owner lives: not interrupted.
+    auto other = Database::open(scratch.location());
+    QVERIFY(other.ok());
+    QVERIFY(other.value().recovered_sessions().empty());
+  }
+  running.value().lease.release();  // as when its process dies
+  auto next = Database::open(scratch.location());
+  QVERIFY(next.ok());
+  QCOMPARE(next.value().recovered_sessions(), std::vector<std::int64_t>{running.value().id});
+  auto s = SessionRepository(next.value()).get(therapist(), running.value().id);
+  QVERIFY(s.ok());
+  QCOMPARE(s.value().status, SessionStatus::kInterrupted);
+  // It ended with its last committed trial: started 1000 + 0, lasted 2 s.
+  QCOMPARE(s.value().ended_at_ms.value(), std::int64_t{3000});
+  QCOMPARE(TrialRepository(next.value())
+               .list_for_session(therapist(), running.value().id)
+               .value()
+               .size(),
+           std::size_t{1});
+  // Only once.
+  auto again = Database::open(scratch.location());
+  QVERIFY(again.ok() && again.value().recovered_sessions().empty());
+}
+
+QTEST_GUILESS_MAIN(TestRepositories)
+#include "test_repositories.moc"

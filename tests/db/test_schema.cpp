@@ -1,0 +1,299 @@
+// Schema, migrations and the safety of opening: clinical PRAGMAs on every connection,
+// STRICT tables, foreign keys, ordered migrations from every earlier version, owner-only
+// files, and clear refusals (newer version, corrupt, truncated, unwritable) that leave the
+// original file byte for byte as it was.
+#include <QtTest>
+
+#include <filesystem>
+#include <fstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
+#include <QSqlError>
+#include <QSqlQuery>
+
+#include "db_test_support.h"
+#include "egoreach/db/database.h"
+#include "egoreach/db/schema.h"
+
+using namespace egoreach;
+using namespace egoreach::db;
+using egoreach::db::testing::read_file;
+
+class TestSchema : public QObject {
+  Q_OBJECT
+ private slots:
+  void new_file_gets_latest_version_and_owner_only_permissions();
+  void every_connection_has_the_clinical_pragmas();
+  void tables_are_strict_and_foreign_keys_enforced();
+  void migrates_from_every_earlier_version_keeping_data();
+  void newer_version_is_refused_untouched();
+  void corrupt_file_is_refused_untouched();
+  void truncated_file_is_refused_untouched();
+  void unwritable_or_missing_folder_is_a_clear_error();
+  void read_only_open_never_creates_or_migrates();
+};
+
+namespace {
+
+std::string temp_path(const QTemporaryDir& dir, const char* name) {
+  return dir.filePath(QString::fromUtf8(name)).toStdString();
+}
+
+QVariant scalar(const Database& db, const QString& sql) {
+  QSqlQuery q(db.connection());
+  if (!q.exec(sql) || !q.next())
+    return {};
+  return q.value(0);
+}
+
+// The schema as SQLite records it: every table, index and trigger with its SQL.
+QStringList schema_of(const Database& db) {
+  QSqlQuery q(db.connection());
+  q.exec(QStringLiteral(
+      "SELECT type || ' ' || name || ': ' || COALESCE(sql, '') FROM sqlite_master ORDER BY name"));
+  QStringList out;
+  while (q.next())
+    out << q.value(0).toString();
+  return out;
+}
+
+}  // namespace
+
+void TestSchema::new_file_gets_latest_version_and_owner_only_permissions() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "new.sqlite");
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+  QCOMPARE(db.value().schema_version().value(), latest_schema_version());
+  QCOMPARE(latest_schema_version(), 3);
+  struct stat st {};
+  QCOMPARE(::stat(path.c_str(), &st), 0);
+  QCOMPARE(static_cast<int>(st.st_mode & 0777), 0600);
+  // The WAL file SQLite creates inherits the owner-only mode.
+  QVERIFY(scalar(db.value(), QStringLiteral("SELECT count(*) FROM patients")).isValid());
+  QSqlQuery q(db.value().connection());
+  QVERIFY(
+      q.exec(QStringLiteral("INSERT INTO patients (pseudonym, created_at_ms, updated_at_ms) "
+                            "VALUES ('P1', 0, 0)")));
+  QCOMPARE(::stat((path + "-wal").c_str(), &st), 0);
+  QCOMPARE(static_cast<int>(st.st_mode & 0777), 0600);
+}
+
+void TestSchema::every_connection_has_the_clinical_pragmas() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "p.sqlite");
+  {
+    auto first = Database::open(DatabaseLocation::sqlite(path));
+    QVERIFY(first.ok());
+  }
+  // A second open of the existing file must set them again: most are per connection.
+  OpenOptions options;
+  options.busy_timeout_ms = 4321;
+  auto db = Database::open(DatabaseLocation::sqlite(path), options);
+  QVERIFY(db.ok());
+  QCOMPARE(scalar(db.value(), QStringLiteral("PRAGMA foreign_keys")).toInt(), 1);
+  QCOMPARE(scalar(db.value(), QStringLiteral("PRAGMA journal_mode")).toString(),
+           QStringLiteral("wal"));
+  QCOMPARE(scalar(db.value(), QStringLiteral("PRAGMA synchronous")).toInt(), 2);  // 2 = FULL
+  QCOMPARE(scalar(db.value(), QStringLiteral("PRAGMA busy_timeout")).toInt(), 4321);
+}
+
+void TestSchema::tables_are_strict_and_foreign_keys_enforced() {
+  QTemporaryDir dir;
+  auto db = Database::open(DatabaseLocation::sqlite(temp_path(dir, "s.sqlite")));
+  QVERIFY(db.ok());
+  QSqlQuery q(db.value().connection());
+  // STRICT: a text in an INTEGER column is refused instead of being stored as text.
+  QVERIFY(
+      !q.exec(QStringLiteral("INSERT INTO patients (pseudonym, birth_year, created_at_ms, "
+                             "updated_at_ms) VALUES ('P1', 'nineteen fifty', 0, 0)")));
+  QVERIFY(q.lastError().text().contains(QStringLiteral("INTEGER"), Qt::CaseInsensitive));
+  // Every table is declared STRICT.
+  QVERIFY(q.exec(QStringLiteral("SELECT name, sql FROM sqlite_master WHERE type = 'table'")));
+  int tables = 0;
+  while (q.next()) {
+    ++tables;
+    QVERIFY2(q.value(1).toString().trimmed().endsWith(QStringLiteral("STRICT")),
+             qPrintable(q.value(0).toString()));
+  }
+  QCOMPARE(tables, 13);
+  // Foreign keys: a session of a patient that does not exist is refused.
+  QVERIFY(
+      !q.exec(QStringLiteral("INSERT INTO sessions (patient_id, game, started_by, "
+                             "started_at_ms, status) VALUES (999, 'g', 'x', 0, 'active')")));
+  QVERIFY(q.lastError().text().contains(QStringLiteral("FOREIGN KEY"), Qt::CaseInsensitive));
+  // CHECK constraints guard the enumerations.
+  QVERIFY(
+      !q.exec(QStringLiteral("INSERT INTO patients (pseudonym, sex, created_at_ms, "
+                             "updated_at_ms) VALUES ('P2', 'robot', 0, 0)")));
+}
+
+void TestSchema::migrates_from_every_earlier_version_keeping_data() {
+  QTemporaryDir dir;
+  QStringList fresh_schema;
+  {
+    auto fresh = Database::open(DatabaseLocation::sqlite(temp_path(dir, "fresh.sqlite")));
+    QVERIFY(fresh.ok());
+    fresh_schema = schema_of(fresh.value());
+  }
+  for (int from = 0; from < latest_schema_version(); ++from) {
+    const std::string path = temp_path(dir, ("from" + std::to_string(from) + ".sqlite").c_str());
+    {
+      OpenOptions old;
+      old.target_version = from;
+      auto db = Database::open(DatabaseLocation::sqlite(path), old);
+      QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+      QCOMPARE(db.value().schema_version().value(), from);
+      if (from >= 1) {
+        QSqlQuery q(db.value().connection());
+        QVERIFY(
+            q.exec(QStringLiteral("INSERT INTO patients (pseudonym, affected_side, "
+                                  "created_at_ms, updated_at_ms) VALUES ('OLD', 'left', 5, 6)")));
+        QVERIFY(
+            q.exec(QStringLiteral("INSERT INTO sessions (patient_id, game, started_by, "
+                                  "started_at_ms, ended_at_ms, status) VALUES "
+                                  "(1, 'g', 'x', 10, 20, 'completed')")));
+      }
+      if (from >= 2) {
+        QSqlQuery q(db.value().connection());
+        QVERIFY(q.exec(QStringLiteral(
+            "INSERT INTO staircase_runs (patient_id, method, jnd_db, trial_count, levels, "
+            "created_at_ms) VALUES (1, 'updown', 4.5, 0, '', 7)")));
+      }
+    }
+    auto db = Database::open(DatabaseLocation::sqlite(path));
+    QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+    QCOMPARE(db.value().schema_version().value(), latest_schema_version());
+    // Same schema as a database created at the latest version.
+    QCOMPARE(schema_of(db.value()), fresh_schema);
+    if (from >= 1) {
+      QCOMPARE(
+          scalar(db.value(), QStringLiteral("SELECT pseudonym || '/' || affected_side || '/' || "
+                                            "COALESCE(height_m, -1) FROM patients"))
+              .toString(),
+          QStringLiteral("OLD/left/-1"));
+      QCOMPARE(scalar(db.value(), QStringLiteral("SELECT status FROM sessions")).toString(),
+               QStringLiteral("completed"));
+    }
+    if (from >= 2) {
+      QCOMPARE(scalar(db.value(), QStringLiteral("SELECT jnd_db FROM staircase_runs")).toDouble(),
+               4.5);
+    }
+  }
+}
+
+void TestSchema::newer_version_is_refused_untouched() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "newer.sqlite");
+  {
+    auto db = Database::open(DatabaseLocation::sqlite(path));
+    QVERIFY(db.ok());
+    QSqlQuery q(db.value().connection());
+    QVERIFY(q.exec(QStringLiteral("PRAGMA user_version = %1").arg(latest_schema_version() + 1)));
+  }
+  const std::string before = read_file(path);
+  QVERIFY(!before.empty());
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  QVERIFY(!db.ok());
+  QVERIFY2(db.error().find(path) != std::string::npos, db.error().c_str());
+  QVERIFY2(db.error().find("newer") != std::string::npos, db.error().c_str());
+  QVERIFY2(db.error().find(std::to_string(latest_schema_version() + 1)) != std::string::npos,
+           db.error().c_str());
+  QVERIFY(read_file(path) == before);
+}
+
+void TestSchema::corrupt_file_is_refused_untouched() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "garbage.sqlite");
+  {
+    std::ofstream out(path, std::ios::binary);
+    for (int i = 0; i < 8192; ++i)
+      out.put(static_cast<char>((i * 7919) % 251));
+  }
+  const std::string before = read_file(path);
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  QVERIFY(!db.ok());
+  QVERIFY2(db.error().find(path) != std::string::npos, db.error().c_str());
+  QVERIFY2(db.error().find("not a database") != std::string::npos, db.error().c_str());
+  QVERIFY(read_file(path) == before);
+  QVERIFY(!std::filesystem::exists(path + "-wal"));
+  // A file shorter than an SQLite header.
+  const std::string tiny = temp_path(dir, "tiny.sqlite");
+  { std::ofstream(tiny, std::ios::binary) << "SQLite"; }
+  auto t = Database::open(DatabaseLocation::sqlite(tiny));
+  QVERIFY(!t.ok());
+  QVERIFY2(t.error().find("shorter than an SQLite header") != std::string::npos, t.error().c_str());
+  QCOMPARE(read_file(tiny), std::string("SQLite"));
+}
+
+void TestSchema::truncated_file_is_refused_untouched() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "cut.sqlite");
+  {
+    auto db = Database::open(DatabaseLocation::sqlite(path));
+    QVERIFY(db.ok());
+    QSqlQuery q(db.value().connection());
+    for (int i = 0; i < 300; ++i) {
+      QVERIFY(q.exec(QStringLiteral("INSERT INTO patients (pseudonym, notes, created_at_ms, "
+                                    "updated_at_ms) VALUES ('P%1', '%2', 0, 0)")
+                         .arg(i)
+                         .arg(QString(200, QLatin1Char('x')))));
+    }
+  }  // the last connection closes: the WAL is checkpointed into the file
+  const auto full = std::filesystem::file_size(path);
+  QVERIFY(full > 40000);
+  std::filesystem::resize_file(path, full / 2 / 4096 * 4096);
+  const std::string before = read_file(path);
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  QVERIFY(!db.ok());
+  QVERIFY2(db.error().find(path) != std::string::npos, db.error().c_str());
+  QVERIFY2(db.error().find("truncated") != std::string::npos, db.error().c_str());
+  QVERIFY(read_file(path) == before);
+}
+
+void TestSchema::unwritable_or_missing_folder_is_a_clear_error() {
+  // /proc refuses new files even to root; a missing folder is refused before SQLite runs.
+  for (const std::string& path : {std::string("/proc/egoreach-test.sqlite"),
+                                  std::string("/nonexistent-egoreach-folder/clinic.sqlite")}) {
+    auto db = Database::open(DatabaseLocation::sqlite(path));
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find(path) != std::string::npos, db.error().c_str());
+    QVERIFY2(db.error().find("cannot create database") != std::string::npos, db.error().c_str());
+    QVERIFY(!std::filesystem::exists(path));
+  }
+  if (::geteuid() != 0) {
+    QTemporaryDir dir;
+    QVERIFY(::chmod(dir.path().toLocal8Bit().constData(), 0500) == 0);
+    const std::string path = temp_path(dir, "ro.sqlite");
+    auto db = Database::open(DatabaseLocation::sqlite(path));
+    ::chmod(dir.path().toLocal8Bit().constData(), 0700);
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("Permission denied") != std::string::npos, db.error().c_str());
+  }
+}
+
+void TestSchema::read_only_open_never_creates_or_migrates() {
+  QTemporaryDir dir;
+  const std::string missing = temp_path(dir, "missing.sqlite");
+  OpenOptions ro;
+  ro.read_only = true;
+  auto none = Database::open(DatabaseLocation::sqlite(missing), ro);
+  QVERIFY(!none.ok());
+  QVERIFY2(none.error().find("no database at " + missing) != std::string::npos,
+           none.error().c_str());
+  QVERIFY(!std::filesystem::exists(missing));
+
+  const std::string old = temp_path(dir, "old.sqlite");
+  {
+    OpenOptions v1;
+    v1.target_version = 1;
+    QVERIFY(Database::open(DatabaseLocation::sqlite(old), v1).ok());
+  }
+  auto db = Database::open(DatabaseLocation::sqlite(old), ro);
+  QVERIFY(db.ok());
+  QCOMPARE(db.value().schema_version().value(), 1);
+}
+
+QTEST_GUILESS_MAIN(TestSchema)
+#include "test_schema.moc"
