@@ -38,39 +38,22 @@ int run_distort_command(const std::vector<std::string>& raw_args) {
   if (!in_path || !out_path)
     return fail("--in IN.bvh and --out OUT.bvh are required");
 
-  std::vector<std::string> warnings;
-  auto distortion = distortion_from_options(args, true, warnings);
-  if (!distortion)
-    return fail(distortion.error());
-  auto effectors = effectors_from_options(args);
-  if (!effectors)
-    return fail(effectors.error());
-  auto read_options = bvh_options(args);
-  if (!read_options)
-    return fail(read_options.error());
+  auto setup = motion_setup_from_options(args, true);
+  if (!setup)
+    return fail(setup.error());
+  const PipelineSettings& settings = setup.value().settings;
+  const std::vector<std::string>& warnings = setup.value().warnings;
   for (const std::string& warning : warnings) {
     std::fprintf(stderr, "egoreach-cli distort: warning: %s\n", warning.c_str());
   }
 
-  auto motion_result = read_bvh_file(*in_path, read_options.value());
+  auto motion_result = read_bvh_file(*in_path, setup.value().read_options);
   if (!motion_result)
     return fail(motion_result.error());
   BvhMotion motion = std::move(motion_result).value();
   auto body = load_body(motion, args.value("body"));
   if (!body)
     return fail(*in_path + ": " + body.error());
-
-  PipelineSettings settings;
-  settings.distortion = distortion.value();
-  settings.distorted = effectors.value();
-  if (args.has("proximity-exponent")) {
-    auto k = args.number("proximity-exponent");
-    if (!k)
-      return fail(k.error());
-    if (!(k.value() > 0.0))
-      return fail("--proximity-exponent must be positive");
-    settings.egocentric.proximity_exponent = static_cast<float>(k.value());
-  }
 
   MotionPipeline pipeline(motion.skeleton, body.value(), settings);
   Pose tracked = motion.pose_at(0);
@@ -105,9 +88,9 @@ int run_distort_command(const std::vector<std::string>& raw_args) {
       .field("out", *out_path)
       .field("frames", motion.frame_count)
       .field("frame_time_s", motion.frame_time_s)
-      .field("distortion", describe_distortion(distortion.value()))
-      .field("gain_db", distortion.value().kind == DistortionKind::kLinearGain
-                            ? distortion.value().gain_db
+      .field("distortion", describe_distortion(settings.distortion))
+      .field("gain_db", settings.distortion.kind == DistortionKind::kLinearGain
+                            ? settings.distortion.gain_db
                             : 0.0)
       .field("body", args.value("body").value_or("proportions"))
       .field("proximity_exponent", static_cast<double>(settings.egocentric.proximity_exponent))

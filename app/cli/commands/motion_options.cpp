@@ -128,4 +128,29 @@ std::string describe_distortion(const Distortion& distortion) {
   return "?";
 }
 
+Result<MotionCommandSetup> motion_setup_from_options(const ArgumentList& args, bool gain_required) {
+  MotionCommandSetup setup;
+  auto distortion = distortion_from_options(args, gain_required, setup.warnings);
+  if (!distortion)
+    return Error{distortion.error()};
+  auto effectors = effectors_from_options(args);
+  if (!effectors)
+    return Error{effectors.error()};
+  auto read_options = bvh_options(args);
+  if (!read_options)
+    return Error{read_options.error()};
+  setup.settings.distortion = distortion.value();
+  setup.settings.distorted = effectors.value();
+  setup.read_options = read_options.value();
+  if (args.has("proximity-exponent")) {
+    auto k = args.number("proximity-exponent");
+    if (!k)
+      return Error{k.error()};
+    if (!(k.value() > 0.0))
+      return make_error("--proximity-exponent must be positive");
+    setup.settings.egocentric.proximity_exponent = static_cast<float>(k.value());
+  }
+  return setup;
+}
+
 }  // namespace egoreach::cli

@@ -10,6 +10,7 @@
 #include "egoreach/core/body/body_builder.h"
 #include "egoreach/core/distortion/distortion.h"
 #include "egoreach/core/motion/bvh.h"
+#include "egoreach/core/pipeline/motion_pipeline.h"
 
 namespace egoreach::cli {
 
@@ -28,5 +29,14 @@ Result<BodyModel> load_body(const BvhMotion& motion,
                             const std::optional<std::string>& calibration_path);
 
 std::string describe_distortion(const Distortion& distortion);
+
+// Everything distort and retarget read the same way: the distortion, the effectors,
+// --proximity-exponent and --units, with the warnings to show the user.
+struct MotionCommandSetup {
+  PipelineSettings settings;
+  BvhReadOptions read_options;
+  std::vector<std::string> warnings;
+};
+Result<MotionCommandSetup> motion_setup_from_options(const ArgumentList& args, bool gain_required);
 
 }  // namespace egoreach::cli

@@ -35,25 +35,20 @@ int run_retarget_command(const std::vector<std::string>& raw_args) {
   if (!in_path || !target_path || !out_path) {
     return fail("--in IN.bvh, --target TARGET.bvh and --out OUT.bvh are required");
   }
-  std::vector<std::string> warnings;
-  auto distortion = distortion_from_options(args, false, warnings);
-  if (!distortion)
-    return fail(distortion.error());
-  auto effectors = effectors_from_options(args);
-  if (!effectors)
-    return fail(effectors.error());
-  auto read_options = bvh_options(args);
-  if (!read_options)
-    return fail(read_options.error());
+  auto setup = motion_setup_from_options(args, false);
+  if (!setup)
+    return fail(setup.error());
+  const PipelineSettings& settings = setup.value().settings;
+  const std::vector<std::string>& warnings = setup.value().warnings;
   for (const std::string& warning : warnings) {
     std::fprintf(stderr, "egoreach-cli retarget: warning: %s\n", warning.c_str());
   }
 
-  auto source_result = read_bvh_file(*in_path, read_options.value());
+  auto source_result = read_bvh_file(*in_path, setup.value().read_options);
   if (!source_result)
     return fail(source_result.error());
   const BvhMotion source = std::move(source_result).value();
-  auto target_result = read_bvh_file(*target_path, read_options.value());
+  auto target_result = read_bvh_file(*target_path, setup.value().read_options);
   if (!target_result)
     return fail(target_result.error());
   BvhMotion target = std::move(target_result).value();
@@ -66,18 +61,6 @@ int run_retarget_command(const std::vector<std::string>& raw_args) {
   auto target_body = load_body(target, args.value("target-body"));
   if (!target_body)
     return fail(*target_path + ": " + target_body.error());
-
-  PipelineSettings settings;
-  settings.distortion = distortion.value();
-  settings.distorted = effectors.value();
-  if (args.has("proximity-exponent")) {
-    auto k = args.number("proximity-exponent");
-    if (!k)
-      return fail(k.error());
-    if (!(k.value() > 0.0))
-      return fail("--proximity-exponent must be positive");
-    settings.egocentric.proximity_exponent = static_cast<float>(k.value());
-  }
 
   // The output: the target's layout, its rest frame repeated, then every frame rewritten.
   const Pose target_rest = target.pose_at(0);
@@ -115,7 +98,7 @@ int run_retarget_command(const std::vector<std::string>& raw_args) {
       .field("out", *out_path)
       .field("frames", target.frame_count)
       .field("frame_time_s", target.frame_time_s)
-      .field("distortion", describe_distortion(distortion.value()))
+      .field("distortion", describe_distortion(settings.distortion))
       .field("source_body", args.value("source-body").value_or("proportions"))
       .field("target_body", args.value("target-body").value_or("proportions"));
   json.begin_object("effectors");

@@ -70,4 +70,20 @@ void apply_limb_solution(const Skeleton& skeleton, const LimbChain& chain,
       global[skeleton.parent(chain.end)].rotation * pose.local_rotations[chain.end];
 }
 
+LimbIkSolution meet_limb_goal(const Skeleton& skeleton, const LimbChain& chain,
+                              LimbIkSolver& solver, glm::vec3 end_goal_world_m,
+                              glm::quat end_global_rotation, Pose& pose,
+                              std::span<RigidTransform> global) {
+  const LimbLengths lengths = measure_limb(global, chain);
+  LimbIkGoal goal;
+  goal.root_pos_m = global[chain.root].translation_m;
+  goal.upper_length_m = lengths.upper_m;
+  goal.lower_length_m = lengths.lower_m;
+  goal.goal_pos_m = end_goal_world_m;
+  goal.swivel_hint_pos_m = global[chain.mid].translation_m;
+  const LimbIkSolution solution = solver.solve(goal);
+  apply_limb_solution(skeleton, chain, solution, end_global_rotation, pose, global);
+  return solution;
+}
+
 }  // namespace egoreach

@@ -8,7 +8,8 @@ namespace egoreach::metrics {
 std::string describe(const MovementRule& rule) {
   char text[128];
   std::snprintf(text, sizeof text,
-                "speed >= %g%% of peak speed: onset = first such sample, offset = last such sample",
+                "speed >= %g%% of peak speed: onset = start of the rise to the peak, offset = last "
+                "such sample",
                 rule.speed_threshold_fraction * 100.0);
   return text;
 }
@@ -27,12 +28,8 @@ Result<MovementWindow> find_movement(std::span<const double> speed_m_per_s,
     return make_error("no movement: the speed is zero throughout");
   const double threshold = rule.speed_threshold_fraction * peak;
   window.onset = window.peak;
-  for (std::size_t i = 0; i < window.peak; ++i) {
-    if (speed_m_per_s[i] >= threshold) {
-      window.onset = i;
-      break;
-    }
-  }
+  while (window.onset > 0 && speed_m_per_s[window.onset - 1] >= threshold)
+    --window.onset;
   window.offset = window.peak;
   for (std::size_t i = speed_m_per_s.size(); i-- > window.peak;) {
     if (speed_m_per_s[i] >= threshold) {

@@ -99,15 +99,9 @@ const FrameReport& MotionPipeline::run(const Pose& tracked_pose, double time_s, 
       continue;
     }
 
-    LimbIkGoal goal;
-    goal.root_pos_m = root;
-    goal.upper_length_m = lengths.upper_m;
-    goal.lower_length_m = lengths.lower_m;
-    goal.goal_pos_m = end_goal;
-    goal.swivel_hint_pos_m = tracked_global_[shape.limb_mid].translation_m;
-    const LimbIkSolution solution = solvers_[e].solve(goal);
-    apply_limb_solution(skeleton_, chain, solution, tracked_global_[shape.joint].rotation,
-                        avatar_pose, avatar_global_);
+    const LimbIkSolution solution =
+        meet_limb_goal(skeleton_, chain, solvers_[e], end_goal,
+                       tracked_global_[shape.joint].rotation, avatar_pose, avatar_global_);
 
     report.reached = solution.reached;
     report.miss_distance_m = solution.miss_distance_m;

@@ -71,15 +71,9 @@ const FrameReport& Retargeter::run(const Pose& source_pose, Pose& target_pose) {
       end_goal = limit_goal_to_reach(settings_.reach, goal);
     }
 
-    LimbIkGoal goal;
-    goal.root_pos_m = root;
-    goal.upper_length_m = lengths.upper_m;
-    goal.lower_length_m = lengths.lower_m;
-    goal.goal_pos_m = end_goal;
-    goal.swivel_hint_pos_m = target_global_[shape.limb_mid].translation_m;
-    const LimbIkSolution solution = solvers_[e].solve(goal);
-    apply_limb_solution(target_, chain, solution, target_global_[shape.joint].rotation, target_pose,
-                        target_global_);
+    const LimbIkSolution solution =
+        meet_limb_goal(target_, chain, solvers_[e], end_goal, target_global_[shape.joint].rotation,
+                       target_pose, target_global_);
 
     report.reached = solution.reached;
     report.miss_distance_m = solution.miss_distance_m;

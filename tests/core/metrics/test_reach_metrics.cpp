@@ -18,6 +18,7 @@ class TestReachMetrics : public QObject {
  private slots:
   void minimum_jerk_peak_speed_and_timing();
   void path_length_ratio_of_semicircle_and_corner();
+  void residual_motion_at_the_start_is_not_the_reach();
   void target_errors_and_trunk_displacement();
   void dropouts_are_bridged_and_counted();
   void long_gap_is_refused_with_its_times();
@@ -72,18 +73,37 @@ void TestReachMetrics::path_length_ratio_of_semicircle_and_corner() {
   QVERIFY(std::abs(m.value().path_length_ratio - std::numbers::pi / 2.0) < 1e-4);
   QVERIFY(std::abs(m.value().path_length_m - std::numbers::pi * R) < 1e-4);
 
-  // Two straight legs at a right angle, 0.3 m then 0.4 m, with a pause between them: the
-  // 5 % rule keeps both (first to last sample above threshold): ratio (0.3 + 0.4) / 0.5.
+  // Two straight legs at a right angle, 0.4 m then 0.3 m in 0.6 s each, with a pause
+  // between them: the offset rule (last sample above threshold) keeps the second leg.
   const auto corner = test::sample(
-      {MinJerk{0.2, 0.6, 0.3, {1, 0, 0}}, MinJerk{1.0, 0.6, 0.4, {0, 0, 1}}}, 0.0, 2.0, kDt);
+      {MinJerk{0.2, 0.6, 0.4, {1, 0, 0}}, MinJerk{1.0, 0.6, 0.3, {0, 0, 1}}}, 0.0, 2.0, kDt);
   const auto c = metrics::compute_reach_metrics(corner, {});
   QVERIFY(c.ok());
-  // The 5 % window trims a little of both legs' ends: path and chord over that window are
-  // computed from the closed form x(u) = D (10u^3 - 15u^4 + 6u^5).
+  // The window trims both legs' ends: the onset at u0 of leg 1 (it holds the peak,
+  // 1.875 x 0.4 / 0.6 = 1.25 m/s); the offset where leg 2 (peak 0.9375 m/s) falls to 5 % of
+  // 1.25 m/s, i.e. to 1/15 of its own peak: 16 u^2 (1 - u)^2 = 1/15 at u = 1 - u2. Path and
+  // chord from the closed form x(u) = 10u^3 - 15u^4 + 6u^5.
   const auto x = [](double u) { return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u); };
-  const double leg1 = 0.3 * (1.0 - x(kU0)), leg2 = 0.4 * x(1.0 - kU0);
+  const double u2 = (1.0 - std::sqrt(1.0 - std::sqrt(1.0 / 15.0))) / 2.0;
+  const double leg1 = 0.4 * (1.0 - x(kU0)), leg2 = 0.3 * x(1.0 - u2);
   QVERIFY(std::abs(c.value().path_length_ratio - (leg1 + leg2) / std::hypot(leg1, leg2)) < 1e-3);
   QCOMPARE(c.value().speed_peaks, 2);
+}
+
+void TestReachMetrics::residual_motion_at_the_start_is_not_the_reach() {
+  // The window opens while the hand still settles from the previous movement (the tail of
+  // a 5 cm submovement ending at 0.15 s, at ~20 % of the reach's peak speed), then the reach
+  // (D = 0.3 m, T = 0.8 s) starts at 0.4 s after the target appeared at 0.
+  const MinJerk settle{-0.25, 0.4, 0.05};
+  const MinJerk reach{0.4, 0.8, 0.3};
+  auto trajectory = test::sample({settle, reach}, 0.0, 1.5, kDt);
+  metrics::ReachContext context;
+  context.go_time_s = 0.0;
+  const auto m = metrics::compute_reach_metrics(trajectory, context);
+  QVERIFY(m.ok());
+  QVERIFY(settle.speed(0.0) > 0.05 * 1.875 * 0.3 / 0.8);  // the tail is above the threshold
+  QVERIFY(std::abs(*m.value().reaction_time_s - (0.4 + kU0 * 0.8)) <= 1.01 * kDt);
+  QVERIFY(std::abs(m.value().movement_time_s - 0.8 * (1.0 - 2.0 * kU0)) <= 2.01 * kDt);
 }
 
 void TestReachMetrics::target_errors_and_trunk_displacement() {
@@ -190,7 +210,8 @@ void TestReachMetrics::rule_is_stored_with_the_result() {
   QCOMPARE(m.value().options.sparc.cutoff_hz, 8.0);
   QCOMPARE(
       QString::fromStdString(metrics::describe(m.value().options.movement)),
-      QString("speed >= 10% of peak speed: onset = first such sample, offset = last such sample"));
+      QString("speed >= 10% of peak speed: onset = start of the rise to the peak, offset = last "
+              "such sample"));
   // u at 10 %: 16 u^2 (1 - u)^2 = 0.1.
   const double u = (1.0 - std::sqrt(1.0 - std::sqrt(0.1))) / 2.0;
   QVERIFY(std::abs(m.value().movement_time_s - 0.8 * (1.0 - 2.0 * u)) <= 2.01 * kDt);

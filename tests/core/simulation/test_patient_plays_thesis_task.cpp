@@ -83,7 +83,8 @@ void TestPatientPlaysThesisTask::every_order_completes() {
   int chased_phase = -1;
   double last_command_s = 0.0;
   int frame = 0;
-  for (; frame < 90 * 30 && task.phase() != TaskPhase::kQuestion && task.phase() != TaskPhase::kDone;
+  for (;
+       frame < 90 * 30 && task.phase() != TaskPhase::kQuestion && task.phase() != TaskPhase::kDone;
        ++frame) {
     const double t = frame * dt;
     const auto shown = task.shown_target();
@@ -105,7 +106,8 @@ void TestPatientPlaysThesisTask::every_order_completes() {
     input.hand = task::hand_sample(body, displayed, hand, contact.gap_m);
     input.real_palm_world_m = report.effectors[h].real_goal_world_m;
     input.displayed_palm_world_m = report.effectors[h].avatar_goal_world_m;
-    input.trunk_world_m = pipeline.tracked_body().humanoid_pos_world_m[static_cast<int>(HumanoidJoint::kChest)];
+    input.trunk_world_m =
+        pipeline.tracked_body().humanoid_pos_world_m[static_cast<int>(HumanoidJoint::kChest)];
     task.update(pipeline.tracked_body(), input);
     // Visual feedback: once the hand has settled off the target, a correction.
     if (!patient.moving(t) && t - last_command_s > 0.3 && task.shown_target() &&
@@ -135,7 +137,8 @@ void TestPatientPlaysThesisTask::every_order_completes() {
   // Without distortion the displayed hand is the real one.
   if (gain_db == 0.0) {
     for (std::size_t i = 0; i < record.real_hand.size(); ++i)
-      QVERIFY(glm::distance(record.real_hand[i].position_m, record.displayed_hand[i].position_m) < 1e-5);
+      QVERIFY(glm::distance(record.real_hand[i].position_m, record.displayed_hand[i].position_m) <
+              1e-5);
   }
 }
 

@@ -47,4 +47,12 @@ void apply_limb_solution(const Skeleton& skeleton, const LimbChain& chain,
                          const LimbIkSolution& solution, glm::quat end_global_rotation, Pose& pose,
                          std::span<RigidTransform> global);
 
+// The whole step for one limb: measures it in `global`, solves for the end joint's goal
+// with the mid joint's current position as the swivel hint, and writes the solution with
+// apply_limb_solution (same preconditions and postconditions). Allocation-free.
+LimbIkSolution meet_limb_goal(const Skeleton& skeleton, const LimbChain& chain,
+                              LimbIkSolver& solver, glm::vec3 end_goal_world_m,
+                              glm::quat end_global_rotation, Pose& pose,
+                              std::span<RigidTransform> global);
+
 }  // namespace egoreach

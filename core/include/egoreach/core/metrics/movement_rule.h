@@ -1,8 +1,13 @@
 #pragma once
-// The onset/offset rule of a reach, as data stored with every result: the movement is the
-// span from the first to the last sample whose speed is at least
-// speed_threshold_fraction x the peak speed of the analysed window (so that corrective
-// submovements after a short pause stay part of the reach). Speeds in m/s.
+// The onset/offset rule of a reach, as data stored with every result. With the threshold
+// speed_threshold_fraction x the peak speed of the analysed window:
+// - onset: the first sample of the rise that leads to the peak, i.e. searching backwards
+//   from the peak, the sample after the last one below the threshold (Kinarm's rule), so
+//   residual motion at the window's start (the hand still settling on the previous target)
+//   is not counted as the reach;
+// - offset: the last sample above the threshold in the window, so that corrective
+//   submovements after the peak, even after a short pause, stay part of the reach.
+// Speeds in m/s.
 
 #include <cstddef>
 #include <span>

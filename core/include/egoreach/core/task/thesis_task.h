@@ -62,6 +62,7 @@ struct TaskFrame {
 
 class ThesisTask {
  public:
+  // `body` (the patient's, whose surface carries the skin targets) must outlive the task.
   static Result<ThesisTask> create(const BodyModel& body, const ThesisTaskConfig& config);
 
   // Starts a trial at time_s with the gain in force. `state` is the body in this frame's
