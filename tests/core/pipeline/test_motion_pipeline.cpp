@@ -38,6 +38,8 @@ class TestMotionPipeline : public QObject {
   void contacts_stay_contacts_under_gain();
   void three_db_about_doubles_the_gap_away_from_the_body();
   void steady_state_allocates_nothing();
+  void tracking_loss_fades_the_distortion_out();
+  void full_extension_shows_the_real_arm();
 
  private:
   std::optional<BvhMotion> motion_;
@@ -211,6 +213,68 @@ void TestMotionPipeline::steady_state_allocates_nothing() {
     pipeline.run(tracked, f * motion_->frame_time_s, avatar, f % 100 < 90);
   }
   QCOMPARE(g_allocations.load() - before, 0L);
+}
+
+void TestMotionPipeline::tracking_loss_fades_the_distortion_out() {
+  EGOREACH_REQUIRE_MOCAP();
+  // Tracking lost at 1 s: after the 0.3 s fade the avatar is the tracked pose again.
+  PipelineSettings settings;
+  settings.distortion = Distortion::linear_gain(6.0);
+  settings.tracking_loss_fade_s = std::pair{0.3, 0.3};
+  MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+  const Pose tracked = motion_->pose_at(300);  // hand away from the body
+  Pose avatar = tracked;
+  float shift_while_tracked = 0.0f, shift_after_fade = 1.0f;
+  for (int i = 0; i <= 180; ++i) {
+    const double t = i / 120.0;
+    const FrameReport& r = pipeline.run(tracked, t, avatar, t < 1.0);
+    const float shift =
+        glm::distance(r.effectors[1].real_goal_world_m, r.effectors[1].avatar_goal_world_m);
+    if (i == 100)
+      shift_while_tracked = shift;
+    if (t >= 1.0 + 0.3 + 1e-6)
+      shift_after_fade = std::min(shift_after_fade, shift);
+  }
+  QVERIFY(shift_while_tracked > 0.05f);
+  QVERIFY2(shift_after_fade < 1e-5f, qPrintable(QString::number(shift_after_fade)));
+}
+
+void TestMotionPipeline::full_extension_shows_the_real_arm() {
+  EGOREACH_REQUIRE_MOCAP();
+  // The T-pose of the first frame with both arms made fully straight (the IK is asked for
+  // the hand beyond reach): the real hands are on their reachable spheres, where the fade
+  // leaves no distortion, even at +9 dB (x7.9).
+  Pose tracked = motion_->pose_at(0);
+  auto global = fk(motion_->skeleton, tracked);
+  for (int e : {0, 1}) {
+    const EffectorShape& shape = body_->effectors[e];
+    const LimbChain chain{shape.limb_root, shape.limb_mid, shape.joint};
+    const glm::vec3 root = global[shape.limb_root].translation_m;
+    const glm::vec3 beyond = root + 2.0f * (global[shape.joint].translation_m - root);
+    LimbIkSolver solver;
+    meet_limb_goal(motion_->skeleton, chain, solver, beyond, global[shape.joint].rotation, tracked,
+                   global);
+    global = fk(motion_->skeleton, tracked);
+  }
+  PipelineSettings settings;
+  settings.distortion = Distortion::linear_gain(9.0);
+  PipelineSettings unlimited = settings;
+  unlimited.limit_to_reach = false;
+  MotionPipeline pipeline(motion_->skeleton, *body_, settings);
+  MotionPipeline free_pipeline(motion_->skeleton, *body_, unlimited);
+  Pose avatar = tracked, free_avatar = tracked;
+  const FrameReport limited = pipeline.run(tracked, 0.0, avatar);
+  const FrameReport& free_report = free_pipeline.run(tracked, 0.0, free_avatar);
+  const auto shift = [](const EffectorReport& r) {
+    return glm::distance(r.real_goal_world_m, r.avatar_goal_world_m);
+  };
+  for (int e : {0, 1}) {
+    QVERIFY2(limited.effectors[e].reach_weight < 1e-3f,
+             qPrintable(QString::number(limited.effectors[e].reach_weight)));
+    QVERIFY2(shift(limited.effectors[e]) < 1e-3f,
+             qPrintable(QString::number(shift(limited.effectors[e]))));
+    QVERIFY(shift(free_report.effectors[e]) > 0.01f);  // without the limit the arm would turn
+  }
 }
 
 QTEST_APPLESS_MAIN(TestMotionPipeline)
