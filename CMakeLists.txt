@@ -31,6 +31,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test Sql)
 
 add_subdirectory(core)
 add_subdirectory(db)
+add_subdirectory(games)
 add_subdirectory(app)
 
 if(EGOREACH_BUILD_TESTS)

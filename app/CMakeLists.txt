@@ -1,6 +1,18 @@
 # The executables. egoreach-cli is the stable command-line interface of SPEC section 8.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/egoreach/version.h @ONLY)
 
+# Headless sessions: the database-backed trial sink and the session wiring (games + db).
+add_library(egoreach_session STATIC
+  session/database_trial_sink.cpp
+  session/session_plan.cpp
+  session/headless_session.cpp
+  session/demo_sessions.cpp
+)
+add_library(egoreach::session ALIAS egoreach_session)
+target_include_directories(egoreach_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(egoreach_session PUBLIC egoreach::games egoreach::db)
+egoreach_target_warnings(egoreach_session)
+
 add_library(egoreach_cli_commands STATIC
   cli/argument_list.cpp
   cli/json_writer.cpp
@@ -15,14 +27,21 @@ add_library(egoreach_cli_commands STATIC
   cli/commands/staircase_command.cpp
   cli/commands/metrics_command.cpp
   cli/commands/calibration_study_command.cpp
+  cli/commands/simulate_session_command.cpp
 )
 add_library(egoreach::cli_commands ALIAS egoreach_cli_commands)
 target_include_directories(egoreach_cli_commands
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(egoreach_cli_commands PUBLIC egoreach::core)
 target_link_libraries(egoreach_cli_commands PUBLIC egoreach::db)
+target_link_libraries(egoreach_cli_commands PUBLIC egoreach::session)
 egoreach_target_warnings(egoreach_cli_commands)
 
 add_executable(egoreach-cli cli/main.cpp)
 target_link_libraries(egoreach-cli PRIVATE egoreach::cli_commands)
 egoreach_target_warnings(egoreach-cli)
+
+# The game runner (SPEC section 8): one process per session.
+add_executable(egoreach-play play/main.cpp)
+target_link_libraries(egoreach-play PRIVATE egoreach::cli_commands egoreach::session)
+egoreach_target_warnings(egoreach-play)

@@ -2,5 +2,6 @@ include(EgoReachTesting)
 
 add_subdirectory(core)
 add_subdirectory(db)
+add_subdirectory(games)
 add_subdirectory(app)
 add_subdirectory(benchmarks)

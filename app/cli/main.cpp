@@ -28,6 +28,8 @@ const std::map<std::string, std::pair<Command, const char*>>& command_table() {
       {"metrics", {run_metrics_command, "kinematic metrics of a reach from a t,x,y,z CSV"}},
       {"calibration-study",
        {run_calibration_study_command, "compare JND estimators on simulated patients"}},
+      {"simulate-session",
+       {run_simulate_session_command, "play a whole session headlessly with a simulated patient"}},
   };
   return table;
 }

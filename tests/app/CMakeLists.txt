@@ -7,3 +7,6 @@ egoreach_add_test(test_cli_db SOURCES test_cli_db.cpp LIBRARIES egoreach::db LAB
 add_dependencies(test_cli_db egoreach-cli)
 egoreach_add_test(test_cli_metrics SOURCES test_cli_metrics.cpp LABEL app)
 add_dependencies(test_cli_metrics egoreach-cli)
+egoreach_add_test(test_cli_simulate_session SOURCES test_cli_simulate_session.cpp
+  LIBRARIES egoreach::db LABEL app)
+add_dependencies(test_cli_simulate_session egoreach-cli egoreach-play)

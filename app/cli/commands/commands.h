@@ -16,5 +16,6 @@ int run_demo_command(const std::vector<std::string>& args);
 int run_staircase_command(const std::vector<std::string>& args);
 int run_metrics_command(const std::vector<std::string>& args);
 int run_calibration_study_command(const std::vector<std::string>& args);
+int run_simulate_session_command(const std::vector<std::string>& args);
 
 }  // namespace egoreach::cli

@@ -7,6 +7,7 @@
 #include "cli/commands/commands.h"
 #include "cli/commands/database_option.h"
 #include "egoreach/db/demo_clinic.h"
+#include "session/demo_sessions.h"
 
 namespace egoreach::cli {
 
@@ -19,11 +20,21 @@ int run_demo_command(const std::vector<std::string>& raw) {
   if (!database)
     return report_error("demo", database.error());
   std::fprintf(stderr, "demo: creating the demonstration clinic in %s\n", path.c_str());
-  auto summary = db::create_demo_clinic(database.value());
+  // The clinic without sessions; they are then played by simulated patients through the
+  // real games.
+  db::DemoOptions options;
+  const int sessions_per_patient = options.sessions_per_patient;
+  options.sessions_per_patient = 0;
+  auto summary = db::create_demo_clinic(database.value(), options);
   if (!summary)
     return report_error("demo", summary.error());
+  auto played =
+      session::play_demo_sessions(database.value(), summary.value().patient_ids,
+                                  sessions_per_patient, options.trials_per_session, options.seed);
+  if (!played)
+    return report_error("demo", played.error());
   std::printf("demonstration clinic in %s: %zu patients, %d sessions, %d trials\n", path.c_str(),
-              summary.value().patient_ids.size(), summary.value().sessions, summary.value().trials);
+              summary.value().patient_ids.size(), played.value().sessions, played.value().trials);
   std::printf("accounts (demonstration passwords, change them before any real use):\n");
   for (const db::DemoAccount& a : summary.value().accounts) {
     std::printf("  %-14s %-24s %s\n", a.username.c_str(), a.password.c_str(), a.role.c_str());

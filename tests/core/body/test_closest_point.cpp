@@ -97,6 +97,12 @@ void TestClosestPoint::prepared_triangle_agrees_with_the_region_test() {
       ++inside;
   }
   QVERIFY(inside > 200);  // the fast path was exercised
+  // A repeated vertex: a zero-length edge must not divide by zero.
+  const TrianglePoint repeated =
+      closest_point_on_triangle({0.5f, 1.0f, 0.0f}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0});
+  QVERIFY(glm::distance(repeated.point_m, glm::vec3(0.5f, 0.0f, 0.0f)) < 1e-6f);
+  QVERIFY(std::abs(repeated.barycentric.x + repeated.barycentric.y + repeated.barycentric.z -
+                   1.0f) < 1e-6f);
   // A degenerate triangle takes the region test.
   const TrianglePoint flat = closest_point_on_triangle(
       {1.5f, 1.0f, 0.0f}, prepare_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}));

@@ -33,6 +33,29 @@ inline float closest_parameter_on_segment(glm::vec3 p, glm::vec3 a, glm::vec3 b)
 inline TrianglePoint closest_point_on_triangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   const glm::vec3 ab = b - a;
   const glm::vec3 ac = c - a;
+  const glm::vec3 n = glm::cross(ab, ac);
+  if (glm::dot(n, n) <= 1e-12f * glm::dot(ab, ab) * glm::dot(ac, ac) || glm::dot(ab, ab) == 0.0f ||
+      glm::dot(ac, ac) == 0.0f) {
+    // Degenerate (collinear or repeated vertices): the nearest of the three edges.
+    TrianglePoint best{a, {1.0f, 0.0f, 0.0f}};
+    float best_d2 = INFINITY;
+    const auto edge = [&](glm::vec3 from, glm::vec3 to, int i, int j) {
+      const float t = closest_parameter_on_segment(p, from, to);
+      const glm::vec3 q = from + t * (to - from);
+      const float d2 = glm::dot(p - q, p - q);
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best.point_m = q;
+        best.barycentric = glm::vec3(0.0f);
+        best.barycentric[i] = 1.0f - t;
+        best.barycentric[j] += t;
+      }
+    };
+    edge(a, b, 0, 1);
+    edge(a, c, 0, 2);
+    edge(b, c, 1, 2);
+    return best;
+  }
   const glm::vec3 ap = p - a;
   const float d1 = glm::dot(ab, ap);
   const float d2 = glm::dot(ac, ap);
@@ -70,16 +93,6 @@ inline TrianglePoint closest_point_on_triangle(glm::vec3 p, glm::vec3 a, glm::ve
   }
 
   const float denom = va + vb + vc;
-  if (denom <= 0.0f) {  // degenerate (collinear) triangle: fall back to its longest edge
-    const float t_ab = closest_parameter_on_segment(p, a, b);
-    const float t_ac = closest_parameter_on_segment(p, a, c);
-    const glm::vec3 on_ab = a + t_ab * ab;
-    const glm::vec3 on_ac = a + t_ac * ac;
-    if (glm::dot(p - on_ab, p - on_ab) <= glm::dot(p - on_ac, p - on_ac)) {
-      return {on_ab, {1.0f - t_ab, t_ab, 0.0f}};
-    }
-    return {on_ac, {1.0f - t_ac, 0.0f, t_ac}};
-  }
   const float v = vb / denom;
   const float w = vc / denom;
   return {a + ab * v + ac * w, {1.0f - v - w, v, w}};

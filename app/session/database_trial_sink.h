@@ -1,0 +1,91 @@
+#pragma once
+// The database-backed TrialSink of a headless or played session: it starts the session
+// (db::SessionRepository, which takes the session's lease), streams every tracked frame
+// into a db::RecordingWriter (a bounded ring: the game loop never waits on the disk), hands
+// each finished trial with its metrics to the writer, which commits it with its motion in
+// one transaction on its own thread, and prints "committed trial <n>" (1-based, flushed) as
+// each commit completes. on_session_end waits for the last commits and finishes the session
+// as completed. If the process dies first, the committed trials stay and the next open of
+// the database marks the session interrupted (its lease is gone).
+// Times: the session clock in seconds; the database stores wall-clock milliseconds, as
+// session_start_ms + 1000 x clock.
+
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "egoreach/db/database.h"
+#include "egoreach/db/principal.h"
+#include "egoreach/db/recording_writer.h"
+#include "egoreach/db/sessions.h"
+#include "framework/trial_sink.h"
+
+namespace egoreach::session {
+
+struct SinkOptions {
+  std::int64_t patient_id = 0;
+  std::optional<std::int64_t> program_id;
+  std::string game;
+  std::int64_t session_start_ms = 0;  // wall clock of the session clock's zero
+  std::uint16_t joint_count = 0;      // joints of the tracked skeleton
+  std::FILE* progress = stdout;       // where "committed trial <n>" goes; null: nowhere
+};
+
+// The db::TrialRecord of a finished trial: the first reach's target and real-hand metrics
+// (the reach the game is about; the return reach stays in the motion), the gain, the
+// success, and for a trial with the detection question whether the distortion was noticed.
+db::TrialRecord to_db_trial(const games::TrialResult& trial, std::int64_t session_id,
+                            std::int64_t session_start_ms);
+
+class DatabaseTrialSink final : public games::TrialSink {
+ public:
+  static Result<std::unique_ptr<DatabaseTrialSink>> start(const db::Database& database,
+                                                          const db::Principal& who,
+                                                          const SinkOptions& options);
+  ~DatabaseTrialSink() override;
+
+  void on_frame(const games::FrameSample& frame) override;
+  Status on_trial(const games::TrialResult& trial) override;
+  // Waits for every commit, then finishes the session as completed.
+  Status on_session_end(const games::SessionReport& report) override;
+  // Ends the session as aborted (e.g. the game failed) at the last frame's time, keeping
+  // what was committed.
+  Status abort();
+
+  std::int64_t session_id() const { return running_.id; }
+  int committed() const { return committed_; }
+  // Frames the recording ring had to drop (the game loop outran the disk).
+  std::uint64_t dropped_frames() const { return writer_ ? writer_->dropped_frames() : dropped_; }
+
+ private:
+  DatabaseTrialSink(const db::Database& database, const db::Principal& who,
+                    const SinkOptions& options, db::RunningSession running,
+                    std::unique_ptr<db::RecordingWriter> writer);
+  // Reports the commits that have completed, in order; `wait` blocks for all of them.
+  Status collect(bool wait);
+  Status finish(db::SessionStatus status, double end_time_s);
+
+  const db::Database& database_;
+  db::Principal who_;
+  SinkOptions options_;
+  db::RunningSession running_;
+  std::unique_ptr<db::RecordingWriter> writer_;
+  std::vector<db::JointSample> joints_;  // one frame, reused
+  struct Pending {
+    int number = 0;  // 1-based
+    std::future<Result<std::int64_t>> id;
+  };
+  std::deque<Pending> pending_;
+  int committed_ = 0;
+  double last_frame_s_ = 0.0;
+  std::uint64_t dropped_ = 0;
+  std::string failure_;
+  bool finished_ = false;
+};
+
+}  // namespace egoreach::session

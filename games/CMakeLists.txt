@@ -1,0 +1,15 @@
+# egoreach::games: the game framework and the games, on top of egoreach::core. No database
+# (games hand their trials to a TrialSink; app/ wires one to the database) and, in this
+# build, no OpenXR or OpenGL: every game runs headless with a simulated patient.
+add_library(egoreach_games STATIC)
+add_library(egoreach::games ALIAS egoreach_games)
+target_include_directories(egoreach_games PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(egoreach_games PUBLIC egoreach::core)
+set_target_properties(egoreach_games PROPERTIES POSITION_INDEPENDENT_CODE ON)
+egoreach_target_warnings(egoreach_games)
+
+target_sources(egoreach_games PRIVATE game_registry.cpp)
+foreach(folder framework calibration reaching self_touch)
+  add_subdirectory(${folder})
+endforeach()

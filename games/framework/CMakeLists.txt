@@ -1,0 +1,9 @@
+# The shared game framework.
+target_sources(egoreach_games PRIVATE
+  game_parameters.cpp
+  scene.cpp
+  session_runner.cpp
+  simulated_input.cpp
+  simulated_subject.cpp
+  target_sequence_trial.cpp
+)

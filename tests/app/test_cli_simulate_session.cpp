@@ -1,0 +1,242 @@
+// egoreach-cli simulate-session and egoreach-play --headless (SPEC section 8) as real
+// processes on a real database: every trial of each game committed with its metrics and
+// motion as "committed trial <n>" is printed, the session completed; a game killed with
+// SIGKILL mid-session keeps its committed trials and is found interrupted; the modes this
+// build lacks fail with a clear message.
+#include <QtTest>
+
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include "egoreach/db/database.h"
+#include "egoreach/db/motion_format.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/trials.h"
+
+using namespace egoreach;
+
+class TestCliSimulateSession : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void each_game_commits_every_trial_data();
+  void each_game_commits_every_trial();
+  void killed_game_keeps_committed_trials_and_is_interrupted();
+  void list_games_and_unavailable_modes();
+
+ private:
+  struct Run {
+    int code = -1;
+    QString out, err;
+  };
+  static Run run(const QString& program, const QStringList& args);
+  std::string db_path() const {
+    return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
+  }
+  QTemporaryDir dir_;
+  std::int64_t patient_ = 0;
+};
+
+TestCliSimulateSession::Run TestCliSimulateSession::run(const QString& program,
+                                                        const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(EGOREACH_BIN_DIR "/") + program, args);
+  Run r;
+  if (!p.waitForFinished(60000))
+    return r;
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+void TestCliSimulateSession::initTestCase() {
+  QVERIFY(dir_.isValid());
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY2(database.ok(), database.ok() ? "" : database.error().c_str());
+  const db::Principal op = db::Principal::local_operator();
+  db::PatientData patient;
+  patient.pseudonym = "S001";
+  patient.handedness = "right";
+  patient.affected_side = "right";
+  patient.height_m = 1.7;
+  auto id = db::PatientRepository(database.value()).create(op, patient);
+  QVERIFY(id.ok());
+  patient_ = id.value();
+  // Fixed +1.5 dB, limits [-1, +2] dB: the first session's change limit (1 dB from 0 dB)
+  // brings it to +1 dB.
+  db::ProgramData program;
+  program.patient_id = patient_;
+  program.name = "test";
+  program.games = {"reaching", "self-touch", "calibration"};
+  program.trials_per_session = 30;
+  program.gain_policy = "fixed";
+  program.gain_db = 1.5;
+  program.min_gain_db = -1.0;
+  program.max_gain_db = 2.0;
+  QVERIFY(db::ProgramRepository(database.value()).create(op, program).ok());
+}
+
+void TestCliSimulateSession::each_game_commits_every_trial_data() {
+  QTest::addColumn<QString>("game");
+  QTest::addColumn<bool>("via_play");
+  QTest::newRow("reaching (cli)") << QStringLiteral("reaching") << false;
+  QTest::newRow("self-touch (cli)") << QStringLiteral("self-touch") << false;
+  QTest::newRow("calibration (cli)") << QStringLiteral("calibration") << false;
+  QTest::newRow("reaching (egoreach-play)") << QStringLiteral("reaching") << true;
+}
+
+void TestCliSimulateSession::each_game_commits_every_trial() {
+  QFETCH(QString, game);
+  QFETCH(bool, via_play);
+  const QString db = QString::fromStdString(db_path());
+  const QString patient = QString::number(patient_);
+  const Run r = via_play ? run(QStringLiteral("egoreach-play"),
+                               {QStringLiteral("--game"), game, QStringLiteral("--db"), db,
+                                QStringLiteral("--patient"), patient, QStringLiteral("--headless"),
+                                QStringLiteral("--trials"), QStringLiteral("4"),
+                                QStringLiteral("--seed"), QStringLiteral("5")})
+                         : run(QStringLiteral("egoreach-cli"),
+                               {QStringLiteral("simulate-session"), QStringLiteral("--db"), db,
+                                QStringLiteral("--patient"), patient, QStringLiteral("--game"),
+                                game, QStringLiteral("--trials"), QStringLiteral("4"),
+                                QStringLiteral("--seed"), QStringLiteral("5")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+  QVERIFY(lines.size() >= 5);
+  for (int n = 1; n <= 4; ++n)
+    QCOMPARE(lines[n - 1], QStringLiteral("committed trial %1").arg(n));
+  QVERIFY2(lines[4].startsWith(QStringLiteral("session ")), qPrintable(lines[4]));
+
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  const db::Principal op = db::Principal::local_operator();
+  auto sessions = db::SessionRepository(database.value()).list_for_patient(op, patient_);
+  QVERIFY(sessions.ok());
+  const db::Session* session = nullptr;
+  for (const db::Session& s : sessions.value())
+    if (!session || s.id > session->id)
+      session = &s;
+  QVERIFY(session != nullptr);
+  QCOMPARE(session->game, game.toStdString());
+  QCOMPARE(session->status, db::SessionStatus::kCompleted);
+  QVERIFY(session->program_id.has_value());
+  auto trials = db::TrialRepository(database.value()).list_for_session(op, session->id);
+  QVERIFY(trials.ok());
+  QCOMPARE(trials.value().size(), std::size_t{4});
+  int successes = 0;
+  for (std::size_t i = 0; i < trials.value().size(); ++i) {
+    const db::Trial& t = trials.value()[i];
+    QCOMPARE(t.record.trial_index, static_cast<int>(i));
+    QVERIFY(t.record.ended_at_ms > t.record.started_at_ms);
+    // Inside the limits; the calibration's levels are clamped to them too.
+    QVERIFY(t.record.gain_db >= -1.0 && t.record.gain_db <= 2.0);
+    // The policy's gain for the whole session: +1 dB in the patient's first session, then
+    // +1.5 dB (1 dB of change allowed from +1 dB, the fixed 1.5 dB inside the limits).
+    if (game != QStringLiteral("calibration")) {
+      QCOMPARE(t.record.gain_db, trials.value().front().record.gain_db);
+      QVERIFY(t.record.gain_db == 1.0 || t.record.gain_db == 1.5);
+    } else {
+      QVERIFY(t.record.detected.has_value());
+    }
+    if (t.record.success) {
+      ++successes;
+      QVERIFY(t.record.movement_time_s && *t.record.movement_time_s > 0.0);
+      QVERIFY(t.record.peak_speed_m_s && *t.record.peak_speed_m_s > 0.0);
+      QVERIFY(t.record.path_length_ratio && *t.record.path_length_ratio >= 1.0);
+      QVERIFY(t.record.sparc && *t.record.sparc < 0.0);
+      QVERIFY(t.record.ldlj.has_value());
+    }
+    auto motion = db::TrialRepository(database.value()).motion(op, t.id);
+    QVERIFY(motion.ok() && motion.value().has_value());
+    QVERIFY(motion.value()->joint_count >= 19);
+    QVERIFY(motion.value()->frame_count > 90);  // more than a second at 90 Hz
+    auto frames = db::decode_motion(motion.value()->bytes);
+    QVERIFY(frames.ok());
+    QCOMPARE(static_cast<int>(frames.value().size()), motion.value()->frame_count);
+  }
+  // The simulated patient (affected arm) can play; success rates are checked on longer
+  // sessions in tests/games/test_games_play.cpp.
+  QVERIFY2(successes >= 1, qPrintable(QString::number(successes)));
+}
+
+void TestCliSimulateSession::killed_game_keeps_committed_trials_and_is_interrupted() {
+  QProcess p;
+  p.start(
+      QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play"),
+      {QStringLiteral("--game"), QStringLiteral("reaching"), QStringLiteral("--db"),
+       QString::fromStdString(db_path()), QStringLiteral("--patient"), QString::number(patient_),
+       QStringLiteral("--headless"), QStringLiteral("--trials"), QStringLiteral("1000")});
+  QVERIFY(p.waitForStarted());
+  QString out;
+  while (!out.contains(QStringLiteral("committed trial 3\n"))) {
+    QVERIFY2(p.waitForReadyRead(30000), "egoreach-play printed no third commit");
+    out += QString::fromUtf8(p.readAllStandardOutput());
+  }
+  p.kill();  // SIGKILL: no destructor, no cleanup
+  QVERIFY(p.waitForFinished(10000));
+  QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+  out += QString::fromUtf8(p.readAllStandardOutput());
+  const int printed = static_cast<int>(out.count(QStringLiteral("committed trial")));
+  QVERIFY(printed < 1000);
+
+  // The next open finds the session's lease gone and marks it interrupted.
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  QCOMPARE(database.value().recovered_sessions().size(), std::size_t{1});
+  const std::int64_t id = database.value().recovered_sessions().front();
+  const db::Principal op = db::Principal::local_operator();
+  auto session = db::SessionRepository(database.value()).get(op, id);
+  QVERIFY(session.ok());
+  QCOMPARE(session.value().status, db::SessionStatus::kInterrupted);
+  auto trials = db::TrialRepository(database.value()).list_for_session(op, id);
+  QVERIFY(trials.ok());
+  // Every trial reported committed is there (one more may have committed after the last
+  // line was read), each whole: its motion decodes.
+  QVERIFY(static_cast<int>(trials.value().size()) >= printed);
+  QVERIFY(static_cast<int>(trials.value().size()) <= printed + 1);
+  for (const db::Trial& t : trials.value()) {
+    auto motion = db::TrialRepository(database.value()).motion(op, t.id);
+    QVERIFY(motion.ok() && motion.value().has_value());
+    QVERIFY(db::decode_motion(motion.value()->bytes).ok());
+  }
+}
+
+void TestCliSimulateSession::list_games_and_unavailable_modes() {
+  Run r = run(QStringLiteral("egoreach-play"), {QStringLiteral("--list-games")});
+  QCOMPARE(r.code, 0);
+  QStringList names;
+  for (const QString& line : r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+    names << line.section(QLatin1Char('\t'), 0, 0);
+  QCOMPARE(names, (QStringList{QStringLiteral("calibration"), QStringLiteral("reaching"),
+                               QStringLiteral("self-touch")}));
+  const QString db = QString::fromStdString(db_path());
+  const QStringList base = {QStringLiteral("--game"),    QStringLiteral("reaching"),
+                            QStringLiteral("--db"),      db,
+                            QStringLiteral("--patient"), QString::number(patient_)};
+  for (const char* mode : {"--xr", "--desktop"}) {
+    r = run(QStringLiteral("egoreach-play"), base + QStringList{QString::fromUtf8(mode)});
+    QVERIFY(r.code != 0);
+    QVERIFY2(r.err.contains(QStringLiteral("not available in this build")), qPrintable(r.err));
+  }
+  r = run(QStringLiteral("egoreach-cli"),
+          {QStringLiteral("simulate-session"), QStringLiteral("--db"), db,
+           QStringLiteral("--patient"), QString::number(patient_), QStringLiteral("--game"),
+           QStringLiteral("tetris"), QStringLiteral("--trials"), QStringLiteral("2")});
+  QVERIFY(r.code != 0);
+  QVERIFY2(r.err.contains(QStringLiteral("unknown game 'tetris'")), qPrintable(r.err));
+  r = run(QStringLiteral("egoreach-cli"),
+          {QStringLiteral("simulate-session"), QStringLiteral("--db"), db,
+           QStringLiteral("--patient"), QStringLiteral("999"), QStringLiteral("--game"),
+           QStringLiteral("reaching"), QStringLiteral("--trials"), QStringLiteral("2")});
+  QVERIFY(r.code != 0);
+  QVERIFY(!r.err.isEmpty());
+  r = run(QStringLiteral("egoreach-cli"),
+          {QStringLiteral("simulate-session"), QStringLiteral("--db"), db});
+  QCOMPARE(r.code, 2);
+}
+
+QTEST_APPLESS_MAIN(TestCliSimulateSession)
+#include "test_cli_simulate_session.moc"
