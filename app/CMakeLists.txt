@@ -4,8 +4,10 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/egoreach/versi
 # Headless sessions: the database-backed trial sink and the session wiring (games + db).
 add_library(egoreach_session STATIC
   session/database_trial_sink.cpp
+  session/trial_details_json.cpp
   session/session_plan.cpp
   session/headless_session.cpp
+  session/calibration_result.cpp
   session/demo_sessions.cpp
 )
 add_library(egoreach::session ALIAS egoreach_session)

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "session/trial_details_json.h"
+
 namespace egoreach::session {
 namespace {
 
@@ -40,6 +42,7 @@ db::TrialRecord to_db_trial(const games::TrialResult& trial, std::int64_t sessio
   }
   if (r.answer)
     out.detected = *r.answer == calibration::Answer::no;
+  out.details_json = trial_details_json(r);
   return out;
 }
 

@@ -38,7 +38,8 @@ struct SinkOptions {
 
 // The db::TrialRecord of a finished trial: the first reach's target and real-hand metrics
 // (the reach the game is about; the return reach stays in the motion), the gain, the
-// success, and for a trial with the detection question whether the distortion was noticed.
+// success, for a trial with the detection question whether the distortion was noticed, and
+// the whole record as details JSON (trial_details_json.h).
 db::TrialRecord to_db_trial(const games::TrialResult& trial, std::int64_t session_id,
                             std::int64_t session_start_ms);
 

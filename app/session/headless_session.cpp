@@ -1,6 +1,7 @@
 #include "session/headless_session.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "framework/frame_clock.h"
 #include "framework/session_runner.h"
@@ -62,6 +63,18 @@ Result<HeadlessResult> run_headless_session(const db::Database& database, const 
   result.session_id = sink.value()->session_id();
   result.report = std::move(report).value();
   result.dropped_frames = sink.value()->dropped_frames();
+  if (options.game == "calibration") {
+    // Drillis & Contini's segment ratios for a patient never measured.
+    db::CalibrationData body;
+    body.shoulder_width_m = 0.259 * p.height_m;
+    body.left_arm_length_m = body.right_arm_length_m = (0.186 + 0.146) * p.height_m;
+    body.eye_height_m = 0.936 * p.height_m;
+    auto stored = store_calibration_result(database, who, options.patient_id, result.session_id,
+                                           result.report, body);
+    if (!stored)
+      return Error{stored.error()};
+    result.calibration = stored.value();  // empty after familiarisation only
+  }
   return result;
 }
 
@@ -76,6 +89,12 @@ void print_session_summary(std::FILE* out, const HeadlessResult& result) {
                r.gain.gain_db, r.gain.policy.c_str());
   for (const calibration::NamedValue& v : r.summary)
     std::fprintf(out, "%s %.4g %s\n", v.name.c_str(), v.value, v.unit.c_str());
+  if (result.calibration) {
+    std::fprintf(out, "stored calibration %lld: jnd %.3g dB (x%.2f) se %.2g dB\n",
+                 static_cast<long long>(result.calibration->calibration_id),
+                 result.calibration->jnd_db, std::pow(10.0, result.calibration->jnd_db / 10.0),
+                 result.calibration->se_db);
+  }
   std::fflush(out);
 }
 

@@ -13,6 +13,7 @@
 #include "egoreach/db/principal.h"
 #include "framework/game_parameters.h"
 #include "framework/trial_sink.h"
+#include "session/calibration_result.h"
 
 namespace egoreach::session {
 
@@ -31,6 +32,7 @@ struct HeadlessResult {
   std::int64_t session_id = 0;
   games::SessionReport report;
   std::uint64_t dropped_frames = 0;
+  std::optional<StoredCalibration> calibration;  // after a calibration session
 };
 
 // Errors name the problem (unknown patient or game, a prescription the limits reject, a

@@ -111,9 +111,10 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
   }
   out.sessions = s.take();
 
-  Table t(id_columns({"session_id", "trial_index", "started_at", "ended_at", "target_x_m",
-                      "target_y_m", "target_z_m", "gain_db", "success", "movement_time_s",
-                      "peak_speed_m_s", "path_length_ratio", "sparc", "ldlj", "detected"}));
+  Table t(
+      id_columns({"session_id", "trial_index", "started_at", "ended_at", "target_x_m", "target_y_m",
+                  "target_z_m", "gain_db", "success", "movement_time_s", "peak_speed_m_s",
+                  "path_length_ratio", "sparc", "ldlj", "detected", "details"}));
   for (const Trial& x : trials.value()) {
     const TrialRecord& r = x.record;
     t.row(id_values({integer(r.session_id), integer(r.trial_index), iso_time(r.started_at_ms),
@@ -121,7 +122,7 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
                      num(r.target_pos_world_m.y), num(r.target_pos_world_m.z), num(r.gain_db),
                      r.success ? "1" : "0", num(r.movement_time_s), num(r.peak_speed_m_s),
                      num(r.path_length_ratio), num(r.sparc), num(r.ldlj),
-                     r.detected ? (*r.detected ? "1" : "0") : ""}));
+                     r.detected ? (*r.detected ? "1" : "0") : "", r.details_json.value_or("")}));
   }
   out.trials = t.take();
 

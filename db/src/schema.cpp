@@ -184,6 +184,13 @@ const std::vector<Migration>& migrations() {
            "ALTER TABLE patients ADD COLUMN height_m {REAL} "
            "CHECK (height_m IS NULL OR (height_m > 0.5 AND height_m < 2.5))",
        }},
+      // The complete trial record as a JSON object (targets, every reach's metrics on the
+      // real and displayed hands with their rules, the displayed-hand trajectory): TEXT,
+      // not a JSON type, so that both backends store the exact text; NULL for older rows.
+      {4,
+       {
+           "ALTER TABLE trials ADD COLUMN details {TEXT}",
+       }},
   };
   return list;
 }

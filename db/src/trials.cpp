@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
 
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/motion_format.h"
@@ -15,7 +17,7 @@ namespace {
 constexpr const char* kColumns =
     "t.id, t.session_id, t.trial_index, t.started_at_ms, t.ended_at_ms, t.target_x_m, "
     "t.target_y_m, t.target_z_m, t.gain_db, t.success, t.movement_time_s, t.peak_speed_m_s, "
-    "t.path_length_ratio, t.sparc, t.ldlj, t.detected";
+    "t.path_length_ratio, t.sparc, t.ldlj, t.detected, t.details";
 
 Trial read_trial(const QSqlQuery& r) {
   Trial t;
@@ -35,6 +37,7 @@ Trial read_trial(const QSqlQuery& r) {
   x.ldlj = detail::opt_real(r.value(14));
   if (!r.value(15).isNull())
     x.detected = r.value(15).toLongLong() != 0;
+  x.details_json = detail::opt_text(r.value(16));
   return t;
 }
 
@@ -87,6 +90,18 @@ Status validate_trial(const TrialRecord& t) {
   if (!finite_or_empty(t.sparc) || !finite_or_empty(t.ldlj)) {
     return make_error(where + "fields sparc and ldlj must be finite");
   }
+  if (t.details_json) {
+    QJsonParseError parse{};
+    const QJsonDocument doc = QJsonDocument::fromJson(
+        QByteArray(t.details_json->data(), static_cast<qsizetype>(t.details_json->size())), &parse);
+    if (parse.error != QJsonParseError::NoError) {
+      return make_error(
+          where + "field details_json is not valid JSON: " + detail::str(parse.errorString()) +
+          " at offset " + std::to_string(parse.offset));
+    }
+    if (!doc.isObject())
+      return make_error(where + "field details_json is not a JSON object");
+  }
   return {};
 }
 
@@ -112,8 +127,8 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
       db_,
       "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, target_x_m, "
       "target_y_m, target_z_m, gain_db, success, movement_time_s, peak_speed_m_s, "
-      "path_length_ratio, sparc, ldlj, detected) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-      "?)",
+      "path_length_ratio, sparc, ldlj, detected, details) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, ?)",
       {QVariant(static_cast<qlonglong>(trial.session_id)), QVariant(trial.trial_index),
        QVariant(static_cast<qlonglong>(trial.started_at_ms)),
        QVariant(static_cast<qlonglong>(trial.ended_at_ms)), QVariant(trial.target_pos_world_m.x),
@@ -121,7 +136,8 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
        QVariant(trial.gain_db), QVariant(trial.success ? 1 : 0), detail::opt(trial.movement_time_s),
        detail::opt(trial.peak_speed_m_s), detail::opt(trial.path_length_ratio),
        detail::opt(trial.sparc), detail::opt(trial.ldlj),
-       trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int()},
+       trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int(),
+       detail::opt(trial.details_json)},
       where);
   if (!id)
     return make_error(id.error());

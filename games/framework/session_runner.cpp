@@ -21,14 +21,22 @@ Result<SessionReport> SessionRunner::run(const Prescription& prescription, task:
     return make_error("session: the prescription has no trials");
   if (!(prescription.max_trial_s > 0.0))
     return make_error("session: max_trial_s must be positive");
-  auto decision = calibration::decide_session_gain(prescription.policy, prescription.limits,
-                                                   prescription.gain_inputs);
-  if (!decision)
-    return Error{"session: " + decision.error()};
-
   SessionReport report;
   report.game = std::string(game_.name());
-  report.gain = decision.value();
+  if (game_.stimulus_gain_db()) {
+    // A procedure (the calibration's staircases) sets every trial's level itself, inside the
+    // safety limits: the session's gain policy has nothing to decide (and a JND-relative
+    // policy could not, before the first calibration).
+    report.gain.policy = "procedure";
+    report.gain.reason = std::string(game_.name()) +
+                         ": each trial's level comes from its procedure, within the safety limits";
+  } else {
+    auto decision = calibration::decide_session_gain(prescription.policy, prescription.limits,
+                                                     prescription.gain_inputs);
+    if (!decision)
+      return Error{"session: " + decision.error()};
+    report.gain = decision.value();
+  }
 
   const Skeleton& skeleton = input_.skeleton();
   PipelineSettings settings;

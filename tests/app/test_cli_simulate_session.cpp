@@ -2,9 +2,13 @@
 // processes on a real database: every trial of each game committed with its metrics and
 // motion as "committed trial <n>" is printed, the session completed; a game killed with
 // SIGKILL mid-session keeps its committed trials and is found interrupted; the modes this
-// build lacks fail with a clear message.
+// build lacks fail with a clear message. Every committed trial carries its complete record
+// (trials.details): targets, both hands' metrics per reach with the rules, the displayed hand.
 #include <QtTest>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -127,6 +131,7 @@ void TestCliSimulateSession::each_game_commits_every_trial() {
   QVERIFY(trials.ok());
   QCOMPARE(trials.value().size(), std::size_t{4});
   int successes = 0;
+  bool displayed_differs = false;
   for (std::size_t i = 0; i < trials.value().size(); ++i) {
     const db::Trial& t = trials.value()[i];
     QCOMPARE(t.record.trial_index, static_cast<int>(i));
@@ -156,7 +161,121 @@ void TestCliSimulateSession::each_game_commits_every_trial() {
     auto frames = db::decode_motion(motion.value()->bytes);
     QVERIFY(frames.ok());
     QCOMPARE(static_cast<int>(frames.value().size()), motion.value()->frame_count);
+
+    // The complete record.
+    QVERIFY(t.record.details_json.has_value());
+    QJsonParseError parse{};
+    const QJsonObject d =
+        QJsonDocument::fromJson(QByteArray::fromStdString(*t.record.details_json), &parse).object();
+    QVERIFY2(parse.error == QJsonParseError::NoError, qPrintable(parse.errorString()));
+    QCOMPARE(d[QStringLiteral("format")].toString(), QStringLiteral("egoreach.trial-details"));
+    QCOMPARE(d[QStringLiteral("gain_db")].toDouble(), t.record.gain_db);
+    QCOMPARE(d[QStringLiteral("success")].toBool(), t.record.success);
+    QVERIFY(d[QStringLiteral("timed_out")].isBool());
+    // The calibration (the thesis task) draws its T1 dwell in [200, 300] ms (SPEC section 4).
+    const double dwell = d[QStringLiteral("t1_dwell_s")].toDouble(-1.0);
+    if (game == QStringLiteral("calibration"))
+      QVERIFY2(dwell >= 0.2 && dwell <= 0.3, qPrintable(QString::number(dwell)));
+    else
+      QVERIFY(dwell >= 0.0);
+    // The answer matches the detected column ("no" = the distortion was noticed).
+    const QJsonValue answer = d[QStringLiteral("answer")];
+    QCOMPARE(answer.isNull(), !t.record.detected.has_value());
+    if (t.record.detected)
+      QCOMPARE(answer.toString(),
+               *t.record.detected ? QStringLiteral("no") : QStringLiteral("yes"));
+    // The start (T1) and the targets after it, each with a role, a name and a position.
+    const QJsonArray targets = d[QStringLiteral("targets")].toArray();
+    QVERIFY(targets.size() >= 2);
+    for (const QJsonValue& target : targets) {
+      const QJsonObject o = target.toObject();
+      QVERIFY(!o[QStringLiteral("role")].toString().isEmpty());
+      QVERIFY(!o[QStringLiteral("name")].toString().isEmpty());
+      const QJsonArray pos = o[QStringLiteral("position_world_m")].toArray();
+      QCOMPARE(pos.size(), qsizetype{3});
+      for (const QJsonValue& c : pos)
+        QVERIFY(c.isDouble());
+    }
+    // The target column is T2's position (stored as float, so within float rounding).
+    const QJsonArray t2 = targets[1].toObject()[QStringLiteral("position_world_m")].toArray();
+    QVERIFY(std::abs(t2[0].toDouble() - t.record.target_pos_world_m.x) < 1e-6);
+    QVERIFY(std::abs(t2[1].toDouble() - t.record.target_pos_world_m.y) < 1e-6);
+    QVERIFY(std::abs(t2[2].toDouble() - t.record.target_pos_world_m.z) < 1e-6);
+    // The displayed hand: one palm per time, times increasing, at most one per tracked frame.
+    const QJsonObject hand = d[QStringLiteral("displayed_hand")].toObject();
+    const QJsonArray times = hand[QStringLiteral("time_s")].toArray();
+    QCOMPARE(hand[QStringLiteral("palm_world_m")].toArray().size(), times.size());
+    QVERIFY(times.size() > 90);
+    QVERIFY(times.size() <= motion.value()->frame_count);
+    for (qsizetype k = 1; k < times.size(); ++k)
+      QVERIFY(times[k].toDouble() > times[k - 1].toDouble());
+    // Every reach: real and displayed metrics (or why not), each with its rules.
+    const QJsonArray reaches = d[QStringLiteral("reaches")].toArray();
+    if (t.record.success)  // one reach per activated target after the first
+      QCOMPARE(reaches.size(), targets.size() - 1);
+    for (const QJsonValue& rv : reaches) {
+      const QJsonObject reach = rv.toObject();
+      for (const char* hand_name : {"real", "displayed"}) {
+        const QString key = QString::fromUtf8(hand_name);
+        const QJsonValue m = reach[key];
+        if (t.record.success) {
+          QVERIFY2(m.isObject(), qPrintable(reach[key + QStringLiteral("_error")].toString()));
+        }
+        if (!m.isObject()) {
+          QVERIFY(!reach[key + QStringLiteral("_error")].toString().isEmpty());
+          continue;
+        }
+        const QJsonObject o = m.toObject();
+        QVERIFY(o[QStringLiteral("movement_time_s")].toDouble() > 0.0);
+        QVERIFY(o[QStringLiteral("peak_speed_m_per_s")].toDouble() > 0.0);
+        QVERIFY(o[QStringLiteral("path_length_ratio")].toDouble() >= 1.0);
+        QVERIFY(o[QStringLiteral("sparc")].toDouble() < 0.0);
+        QVERIFY(o[QStringLiteral("speed_peaks")].toInt() >= 1);
+        QVERIFY(o[QStringLiteral("offset_time_s")].toDouble() >
+                o[QStringLiteral("onset_time_s")].toDouble());
+        for (const char* field : {"reaction_time_s", "initial_direction_error_rad",
+                                  "end_point_error_m", "trunk_displacement_m", "ldlj",
+                                  "path_length_m", "dropped_samples", "longest_gap_s"}) {
+          QVERIFY2(o.contains(QString::fromUtf8(field)), field);
+        }
+        const QJsonObject rules = o[QStringLiteral("rules")].toObject();
+        const QString onset = rules[QStringLiteral("movement")]
+                                  .toObject()[QStringLiteral("onset_offset_rule")]
+                                  .toString();
+        QVERIFY2(
+            onset.contains(QStringLiteral("onset")) && onset.contains(QStringLiteral("offset")),
+            qPrintable(onset));
+        QVERIFY(
+            rules[QStringLiteral("dropouts")].toObject()[QStringLiteral("max_gap_s")].toDouble() >
+            0.0);
+        QVERIFY(rules[QStringLiteral("speed_peaks")].toObject().contains(
+            QStringLiteral("min_peak_fraction")));
+        // SPARC defaults of SPEC section 4: pad level 4, cut-off 10 Hz, threshold 0.05.
+        const QJsonObject sparc = rules[QStringLiteral("sparc")].toObject();
+        QCOMPARE(sparc[QStringLiteral("pad_level")].toInt(), 4);
+        QCOMPARE(sparc[QStringLiteral("cutoff_hz")].toDouble(), 10.0);
+        QCOMPARE(sparc[QStringLiteral("amplitude_threshold")].toDouble(), 0.05);
+      }
+      // The reach to T2 is the one whose real-hand metrics fill the trial's columns.
+      const QJsonObject real = reach[QStringLiteral("real")].toObject();
+      if (reach[QStringLiteral("target")].toInt() == 1 && !real.isEmpty()) {
+        QCOMPARE(real[QStringLiteral("movement_time_s")].toDouble(),
+                 t.record.movement_time_s.value());
+        QCOMPARE(real[QStringLiteral("peak_speed_m_per_s")].toDouble(),
+                 t.record.peak_speed_m_s.value());
+        QCOMPARE(real[QStringLiteral("sparc")].toDouble(), t.record.sparc.value());
+      }
+      const QJsonObject shown = reach[QStringLiteral("displayed")].toObject();
+      if (!real.isEmpty() && !shown.isEmpty() &&
+          real[QStringLiteral("path_length_m")].toDouble() !=
+              shown[QStringLiteral("path_length_m")].toDouble()) {
+        displayed_differs = true;
+      }
+    }
   }
+  // The gain is never 0 dB here (+1 or +1.5 dB, or the calibration's levels), so the
+  // displayed trajectory is not the real one: its metrics are computed on their own.
+  QVERIFY(displayed_differs);
   // The simulated patient (affected arm) can play; success rates are checked on longer
   // sessions in tests/games/test_games_play.cpp.
   QVERIFY2(successes >= 1, qPrintable(QString::number(successes)));

@@ -109,7 +109,12 @@ void TestCsvExport::export_round_trips_through_a_parser() {
   t.movement_time_s = 1.5;
   t.peak_speed_m_s = 0.8125;
   t.sparc = -1.625;
+  // JSON is full of commas and quotes; this one also ends with a line break.
+  const std::string details = R"({"rule": "speed >= 5%, \"onset\"", "xs": [1, 2]})"
+                              "\n";
+  t.details_json = details;
   QVERIFY(TrialRepository(db).commit(therapist(), t).ok());
+  t.details_json.reset();
   t.trial_index = 1;
   t.success = false;
   t.peak_speed_m_s.reset();
@@ -157,6 +162,8 @@ void TestCsvExport::export_round_trips_through_a_parser() {
   QCOMPARE(t1["peak_speed_m_s"], std::string(""));
   QCOMPARE(t1["detected"], std::string("1"));
   QCOMPARE(t1["ldlj"], std::string(""));
+  QCOMPARE(t0["details"], details);  // the exact JSON text back through the CSV parser
+  QCOMPARE(t1["details"], std::string(""));
 
   const Rows scores = parse_csv(csv.value().scores);
   QCOMPARE(scores.size(), std::size_t{4});

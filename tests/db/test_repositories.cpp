@@ -4,12 +4,16 @@
 // its process is marked interrupted by the next open with its trials intact.
 #include <QtTest>
 
+#include <QSqlError>
+#include <QSqlQuery>
+
 #include "db_test_support.h"
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/programs.h"
 #include "egoreach/db/questionnaires.h"
+#include "egoreach/db/schema.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/staircase_runs.h"
 #include "egoreach/db/trials.h"
@@ -29,6 +33,8 @@ class TestRepositories : public QObject {
   void programs_keep_one_active_and_check_limits();
   void trials_commit_list_and_progress_data() { backends(); }
   void trials_commit_list_and_progress();
+  void trial_details_migrate_round_trip_and_refuse_bad_json_data() { backends(); }
+  void trial_details_migrate_round_trip_and_refuse_bad_json();
   void calibrations_staircases_questionnaires_assessments_data() { backends(); }
   void calibrations_staircases_questionnaires_assessments();
   void abandoned_session_is_marked_interrupted_data() { backends(); }
@@ -237,6 +243,92 @@ void TestRepositories::trials_commit_list_and_progress() {
   QVERIFY(!trials.commit(therapist(), bad).ok());
   QVERIFY(!trials.commit(therapist(), trial(424242, 0, 1, true, 1, 1)).ok());
   QVERIFY(sessions.finish(therapist(), s2.value(), SessionStatus::kAborted).ok());
+}
+
+void TestRepositories::trial_details_migrate_round_trip_and_refuse_bad_json() {
+  QFETCH(Backend, backend);
+  ScratchDatabase scratch(backend);
+  EGOREACH_REQUIRE_BACKEND(scratch);
+  // A database at schema version 3 (before trials.details) with one trial.
+  std::int64_t p = 0, old_session = 0;
+  {
+    OpenOptions v3;
+    v3.target_version = 3;
+    auto old = Database::open(scratch.location(), v3);
+    QVERIFY2(old.ok(), old.ok() ? "" : old.error().c_str());
+    QCOMPARE(old.value().schema_version().value(), 3);
+    p = PatientRepository(old.value()).create(therapist(), patient_named("OLD")).value();
+    auto s = SessionRepository(old.value()).start(therapist(), p, std::nullopt, "g", 1000);
+    QVERIFY(s.ok());
+    old_session = s.value().id;
+    QSqlQuery q(old.value().connection());
+    QVERIFY(q.prepare(QStringLiteral(
+        "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, target_x_m, "
+        "target_y_m, target_z_m, gain_db, success, movement_time_s) VALUES "
+        "(?, 0, 1000, 2500, 0.125, 1.25, -0.375, 2.5, 1, 1.5)")));
+    q.addBindValue(static_cast<qlonglong>(old_session));
+    QVERIFY2(q.exec(), qPrintable(q.lastError().text()));
+    QVERIFY(SessionRepository(old.value())
+                .finish(therapist(), s.value(), SessionStatus::kCompleted, 5000)
+                .ok());
+  }
+  auto opened = Database::open(scratch.location());  // migrates to the latest version
+  QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
+  const Database& db = opened.value();
+  QCOMPARE(db.schema_version().value(), 4);
+  TrialRepository trials(db);
+  auto old_trials = trials.list_for_session(therapist(), old_session);
+  QVERIFY2(old_trials.ok(), old_trials.ok() ? "" : old_trials.error().c_str());
+  QCOMPARE(old_trials.value().size(), std::size_t{1});
+  const TrialRecord& old_trial = old_trials.value()[0].record;
+  QVERIFY(!old_trial.details_json.has_value());
+  QCOMPARE(old_trial.gain_db, 2.5);
+  QCOMPARE(old_trial.movement_time_s.value(), 1.5);
+  QCOMPARE(old_trial.ended_at_ms, std::int64_t{2500});
+
+  // New trials keep their details text exactly: quotes, escapes, non-ASCII UTF-8, and a
+  // trajectory-sized text (a 90 Hz trial of several seconds is tens of kilobytes).
+  auto s = SessionRepository(db).start(therapist(), p, std::nullopt, "g", 10000);
+  QVERIFY(s.ok());
+  const std::string small = R"({"rule": "speed >= 5% of peak \"onset\"", "note": "caf\u00e9 / caf)"
+                            "\xc3\xa9"
+                            R"(\n", "reaches": [{"real": {"sparc": -1.625}, "displayed": null}]})";
+  std::string large = R"({"time_s": [)";
+  for (int i = 0; i < 20000; ++i)
+    large += (i > 0 ? ", " : "") + std::to_string(i) + ".0111111111";
+  large += "]}";
+  QVERIFY(large.size() > 200000);
+  TrialRecord a = trial(s.value().id, 0, 1, true, 0.5, 1);
+  a.details_json = small;
+  TrialRecord b = trial(s.value().id, 1, 1, true, 0.5, 1);
+  b.details_json = large;
+  TrialRecord c = trial(s.value().id, 2, 1, true, 0.5, 1);  // no details: NULL, not ""
+  for (const TrialRecord& t : {a, b, c}) {
+    auto id = trials.commit(therapist(), t);
+    QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
+  }
+  // Bad JSON is refused naming the field, and stores nothing.
+  const std::vector<std::string> bad = {
+      "", "not json", "[1, 2]", "42", R"({"a": 1)", R"({"a": 1} {"b": 2})", "{\"a\": \"\xff\"}"};
+  for (const std::string& text : bad) {
+    TrialRecord t = trial(s.value().id, 3, 1, true, 0.5, 1);
+    t.details_json = text;
+    auto r = trials.commit(therapist(), t);
+    QVERIFY2(!r.ok(), text.c_str());
+    QVERIFY2(r.error().find("details_json") != std::string::npos, r.error().c_str());
+  }
+  auto listed = trials.list_for_session(therapist(), s.value().id);
+  QVERIFY(listed.ok());
+  QCOMPARE(listed.value().size(), std::size_t{3});
+  QCOMPARE(listed.value()[0].record.details_json.value(), small);
+  QVERIFY(listed.value()[1].record.details_json.value() == large);  // QCOMPARE would print 200 KB
+  QVERIFY(!listed.value()[2].record.details_json.has_value());
+  auto by_patient = trials.list_for_patient(therapist(), p);
+  QVERIFY(by_patient.ok());
+  QCOMPARE(by_patient.value().size(), std::size_t{4});
+  QVERIFY(!by_patient.value()[0].record.details_json.has_value());  // the old session first
+  QCOMPARE(by_patient.value()[1].record.details_json.value(), small);
+  QVERIFY(SessionRepository(db).finish(therapist(), s.value(), SessionStatus::kCompleted).ok());
 }
 
 void TestRepositories::calibrations_staircases_questionnaires_assessments() {

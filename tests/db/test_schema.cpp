@@ -15,10 +15,12 @@
 #include "db_test_support.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/schema.h"
+#include "egoreach/db/trials.h"
 
 using namespace egoreach;
 using namespace egoreach::db;
 using egoreach::db::testing::read_file;
+using egoreach::db::testing::therapist;
 
 class TestSchema : public QObject {
   Q_OBJECT
@@ -66,7 +68,7 @@ void TestSchema::new_file_gets_latest_version_and_owner_only_permissions() {
   auto db = Database::open(DatabaseLocation::sqlite(path));
   QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
   QCOMPARE(db.value().schema_version().value(), latest_schema_version());
-  QCOMPARE(latest_schema_version(), 3);
+  QCOMPARE(latest_schema_version(), 4);
   struct stat st {};
   QCOMPARE(::stat(path.c_str(), &st), 0);
   QCOMPARE(static_cast<int>(st.st_mode & 0777), 0600);
@@ -154,6 +156,11 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
             q.exec(QStringLiteral("INSERT INTO sessions (patient_id, game, started_by, "
                                   "started_at_ms, ended_at_ms, status) VALUES "
                                   "(1, 'g', 'x', 10, 20, 'completed')")));
+        // A trial as every earlier version stored it: no details column before version 4.
+        QVERIFY(q.exec(QStringLiteral(
+            "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, "
+            "target_x_m, target_y_m, target_z_m, gain_db, success, peak_speed_m_s) VALUES "
+            "(1, 0, 10, 20, 0.125, 1.25, -0.375, 2.5, 1, 0.75)")));
       }
       if (from >= 2) {
         QSqlQuery q(db.value().connection());
@@ -175,6 +182,17 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
           QStringLiteral("OLD/left/-1"));
       QCOMPARE(scalar(db.value(), QStringLiteral("SELECT status FROM sessions")).toString(),
                QStringLiteral("completed"));
+      // The old trial is kept whole, its details NULL (not an empty text).
+      QVERIFY(scalar(db.value(), QStringLiteral("SELECT details FROM trials")).isNull());
+      auto trials = TrialRepository(db.value()).list_for_patient(therapist(), 1);
+      QVERIFY2(trials.ok(), trials.ok() ? "" : trials.error().c_str());
+      QCOMPARE(trials.value().size(), std::size_t{1});
+      const TrialRecord& old_trial = trials.value()[0].record;
+      QVERIFY(!old_trial.details_json.has_value());
+      QCOMPARE(old_trial.gain_db, 2.5);
+      QCOMPARE(old_trial.target_pos_world_m.z, -0.375);
+      QCOMPARE(old_trial.peak_speed_m_s.value(), 0.75);
+      QCOMPARE(old_trial.success, true);
     }
     if (from >= 2) {
       QCOMPARE(scalar(db.value(), QStringLiteral("SELECT jnd_db FROM staircase_runs")).toDouble(),

@@ -6,6 +6,7 @@
 //      the append-only audit log
 //   2  calibrations (body dimensions, JND), staircase runs, motion recordings
 //   3  questionnaire responses (answers, scores), clinical assessments, patient height
+//   4  trial details (JSON: targets, every reach's real and displayed metrics, their rules)
 
 #include "egoreach/core/result.h"
 #include "egoreach/db/database.h"

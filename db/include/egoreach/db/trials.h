@@ -29,6 +29,10 @@ struct TrialRecord {
   std::optional<double> sparc;              // spectral arc length (dimensionless, <= 0)
   std::optional<double> ldlj;               // log dimensionless jerk (dimensionless)
   std::optional<bool> detected;             // the patient said they noticed the distortion
+  // The complete trial record (targets, every reach's metrics on the real and displayed
+  // hands with the rules used, the displayed-hand trajectory) as JSON object text, stored
+  // as given. Empty for trials recorded before schema version 4.
+  std::optional<std::string> details_json;
 };
 
 struct Trial {
@@ -72,6 +76,8 @@ class TrialRepository {
   const Database& db_;
 };
 
+// Errors name the field: out-of-range or non-finite values, details_json that is not the
+// text of one JSON object.
 Status validate_trial(const TrialRecord& trial);
 
 }  // namespace egoreach::db

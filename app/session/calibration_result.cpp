@@ -1,0 +1,72 @@
+#include "session/calibration_result.h"
+
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/staircase_runs.h"
+#include "egoreach/db/trials.h"
+
+namespace egoreach::session {
+namespace {
+
+std::optional<double> summary_value(const games::SessionReport& report, std::string_view name) {
+  for (const calibration::NamedValue& v : report.summary) {
+    if (v.name == name)
+      return v.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<std::optional<StoredCalibration>> store_calibration_result(
+    const db::Database& database, const db::Principal& who, std::int64_t patient_id,
+    std::int64_t session_id, const games::SessionReport& report,
+    const db::CalibrationData& body_if_uncalibrated) {
+  StoredCalibration stored;
+  if (const auto fit = summary_value(report, "amplification_jnd_fit_db")) {
+    stored.jnd_db = *fit;
+    stored.se_db = summary_value(report, "amplification_jnd_fit_se_db").value_or(0.0);
+  } else if (const auto reversals = summary_value(report, "amplification_jnd_reversals_db")) {
+    stored.jnd_db = *reversals;
+    stored.se_db = summary_value(report, "amplification_jnd_reversals_se_db").value_or(0.0);
+  } else {
+    return std::optional<StoredCalibration>();
+  }
+
+  auto trials = db::TrialRepository(database).list_for_session(who, session_id);
+  if (!trials)
+    return Error{trials.error()};
+  db::StaircaseRunData run;
+  run.patient_id = patient_id;
+  run.session_id = session_id;
+  run.method = "updown";
+  run.jnd_db = stored.jnd_db;
+  if (std::isfinite(stored.se_db))
+    run.se_db = stored.se_db;
+  for (const db::Trial& trial : trials.value()) {
+    // "detected" is the answer "no": the movements seen differed from those made.
+    run.steps.push_back({trial.record.gain_db, trial.record.detected.value_or(false)});
+  }
+  auto run_id = db::StaircaseRunRepository(database).create(who, run);
+  if (!run_id)
+    return Error{run_id.error()};
+  stored.staircase_run_id = run_id.value();
+
+  db::CalibrationRepository calibrations(database);
+  auto previous = calibrations.latest(who, patient_id);
+  if (!previous)
+    return Error{previous.error()};
+  db::CalibrationData data = previous.value() ? previous.value()->data : body_if_uncalibrated;
+  data.patient_id = patient_id;
+  data.jnd_db = stored.jnd_db;
+  auto calibration_id = calibrations.create(who, data);
+  if (!calibration_id)
+    return Error{calibration_id.error()};
+  stored.calibration_id = calibration_id.value();
+  return std::optional<StoredCalibration>(stored);
+}
+
+}  // namespace egoreach::session
