@@ -1,6 +1,5 @@
 #include "egoreach/db/password_hasher.h"
 
-
 #include <sodium.h>
 
 namespace egoreach::db {
