@@ -27,10 +27,11 @@ glm::vec3 rotate_minimally(glm::vec3 from, glm::vec3 to, glm::vec3 v, glm::vec3 
 BodyState::BodyState(const BodyModel& body)
     : point_pos_world_m(body.points.size()),
       triangle_frames(body.triangles.size()),
-      prepared_triangles(body.triangles.size()),
       capsule_start_world_m(body.capsules.size()),
       capsule_end_world_m(body.capsules.size()),
-      capsule_frames(body.capsules.size()) {}
+      capsule_frames(body.capsules.size()) {
+  triangle_batch.resize(static_cast<int>(body.triangles.size()));
+}
 
 void BodyState::update(const BodyModel& body, std::span<const RigidTransform> global) {
   for (std::size_t i = 0; i < body.points.size(); ++i) {
@@ -40,10 +41,11 @@ void BodyState::update(const BodyModel& body, std::span<const RigidTransform> gl
   for (std::size_t t = 0; t < body.triangles.size(); ++t) {
     const auto& idx = body.triangles[t].points;
     const glm::vec3 a = point_pos_world_m[idx[0]];
-    prepared_triangles[t] =
-        prepare_triangle(a, point_pos_world_m[idx[1]], point_pos_world_m[idx[2]]);
-    const glm::vec3 ab = prepared_triangles[t].ab;
-    const glm::vec3 ac = prepared_triangles[t].ac;
+    const glm::vec3 b = point_pos_world_m[idx[1]];
+    const glm::vec3 c = point_pos_world_m[idx[2]];
+    triangle_batch.set(static_cast<int>(t), a, b, c);
+    const glm::vec3 ab = b - a;
+    const glm::vec3 ac = c - a;
     const glm::vec3 normal = safe_normalize(glm::cross(ab, ac), {0.0f, 0.0f, 1.0f});
     const glm::vec3 edge = safe_normalize(ab, {1.0f, 0.0f, 0.0f});
     triangle_frames[t] = glm::mat3(edge, glm::cross(normal, edge), normal);

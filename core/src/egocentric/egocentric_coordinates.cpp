@@ -23,7 +23,10 @@ struct SurfaceHit {
 SurfaceHit closest_on_element(const BodyModel& body, const BodyState& state, int element,
                               glm::vec3 p) {
   if (body.is_triangle(element)) {
-    const TrianglePoint hit = closest_point_on_triangle(p, state.prepared_triangles[element]);
+    const auto& idx = body.triangles[element].points;
+    const TrianglePoint hit =
+        closest_point_on_triangle(p, state.point_pos_world_m[idx[0]],
+                                  state.point_pos_world_m[idx[1]], state.point_pos_world_m[idx[2]]);
     return {hit.point_m, state.triangle_frames[element][2], hit.barycentric};
   }
   const int c = element - static_cast<int>(body.triangles.size());
@@ -132,6 +135,7 @@ float path_length_m(const BodyModel& body, const BodyState& state, H from, H to,
 
 void reserve_coordinates(const BodyModel& body, EgocentricCoordinates& out) {
   out.elements.reserve(body.element_count());
+  out.triangle_hits.resize(static_cast<int>(body.triangles.size()));
 }
 
 void encode_effector(const BodyModel& body, const BodyState& state, Effector effector,
@@ -144,6 +148,10 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
 
   out.effector = effector;
   out.elements.resize(shape.elements.size());  // within the reserved capacity
+  if (static_cast<int>(out.triangle_hits.x.size()) != state.triangle_batch.size()) {
+    reserve_coordinates(body, out);  // first use without reserve_coordinates()
+  }
+  state.triangle_batch.closest_points(goal, out.triangle_hits);
   out.nearest_gap_m = INFINITY;
   out.nearest_element = -1;
   double weight_sum = 0.0;
@@ -153,7 +161,15 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
     // projections (both are convex; two rounds are within a millimetre on a body mesh).
     // Far elements keep the first projection: their weight is small, and decoding is
     // exact for any point of the effector's axis, nearest or not.
-    SurfaceHit hit = closest_on_element(body, state, element, goal);
+    SurfaceHit hit;
+    if (body.is_triangle(element)) {
+      const TriangleBatch::Hits& h = out.triangle_hits;
+      hit = {{h.x[element], h.y[element], h.z[element]},
+             state.triangle_frames[element][2],
+             {1.0f - h.v[element] - h.w[element], h.v[element], h.w[element]}};
+    } else {
+      hit = closest_on_element(body, state, element, goal);
+    }
     float s = closest_parameter_on_segment(hit.point_m, base, base + axis);
     if (glm::distance(hit.point_m, base + s * axis) < kRefineBelowM) {
       hit = closest_on_element(body, state, element, base + s * axis);
@@ -175,14 +191,16 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
     const float orthogonality =
         std::max(glm::dot(hit.normal, direction), params.orthogonality_epsilon);
 
-    const glm::mat3& frame = element_frame(body, state, element);
     ElementCoordinate& c = out.elements[k];
     c.element = element;
-    c.surface_param = hit.param;
-    // Into the element's frame: the transpose of an orthonormal frame, as three dots.
-    c.normal_local =
-        body.is_triangle(element) ? glm::vec3(0.0f, 0.0f, 1.0f) : to_local(frame, hit.normal);
-    c.direction_local = to_local(frame, direction);
+    if (params.local_parameters) {
+      const glm::mat3& frame = element_frame(body, state, element);
+      c.surface_param = hit.param;
+      // Into the element's frame: the transpose of an orthonormal frame, as three dots.
+      c.normal_local =
+          body.is_triangle(element) ? glm::vec3(0.0f, 0.0f, 1.0f) : to_local(frame, hit.normal);
+      c.direction_local = to_local(frame, direction);
+    }
     c.direction_world = direction;
     c.gap_m = gap;
     c.effector_param = s;
@@ -205,6 +223,7 @@ void encode_effector(const BodyModel& body, const BodyState& state, Effector eff
 glm::vec3 decode_effector(const BodyModel& body, const BodyState& state,
                           const EgocentricCoordinates& coordinates, const Distortion& distortion,
                           const EgocentricParams& params) {
+  assert(params.local_parameters);  // decoding rebuilds every element from them
   const EffectorShape& shape = body.effector(coordinates.effector);
   const int e = static_cast<int>(coordinates.effector);
   const glm::vec3 axis = state.effector_axis_world_m[e];

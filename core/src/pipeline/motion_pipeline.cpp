@@ -28,6 +28,9 @@ MotionPipeline::MotionPipeline(const Skeleton& skeleton, const BodyModel& body,
                       SpeedLimiter(settings.max_goal_speed_m_per_s.value_or(1.0f))},
       tracking_fade_(settings.tracking_loss_fade_s.value_or(std::pair{0.5, 0.5}).first,
                      settings.tracking_loss_fade_s.value_or(std::pair{0.5, 0.5}).second) {
+  // Decoded on the pose that was encoded (goal_displacement_in_encoding_pose): the local
+  // parameters another body or pose would need are not computed.
+  settings_.egocentric.local_parameters = false;
   for (auto& coordinates : coordinates_)
     reserve_coordinates(body, coordinates);
 }

@@ -2,11 +2,13 @@
 // barycentric samples), and the segment parameter against its closed form.
 #include <QtTest>
 
+#include <array>
 #include <random>
 
 #include <glm/geometric.hpp>
 
 #include "egoreach/core/body/closest_point.h"
+#include "egoreach/core/body/triangle_batch.h"
 
 using namespace egoreach;
 
@@ -17,7 +19,7 @@ class TestClosestPoint : public QObject {
   void triangle_regions_worked_by_hand();
   void degenerate_triangle();
   void segment_parameter();
-  void prepared_triangle_agrees_with_the_region_test();
+  void batch_agrees_with_the_region_test();
 };
 
 namespace {
@@ -82,31 +84,50 @@ void TestClosestPoint::segment_parameter() {
   QCOMPARE(closest_parameter_on_segment({1, 1, 1}, a, a), 0.0f);  // a point-segment
 }
 
-void TestClosestPoint::prepared_triangle_agrees_with_the_region_test() {
+void TestClosestPoint::batch_agrees_with_the_region_test() {
+  // 64 random triangles (two degenerate) against 500 random points, compared with Ericson.
   std::mt19937 rng(11);
-  int inside = 0;
-  for (int trial = 0; trial < 5000; ++trial) {
-    const glm::vec3 a = random_vec(rng, 0.3f), b = random_vec(rng, 0.3f), c = random_vec(rng, 0.3f);
-    const glm::vec3 p = random_vec(rng, 0.4f);
-    const TrianglePoint reference = closest_point_on_triangle(p, a, b, c);
-    const TrianglePoint prepared = closest_point_on_triangle(p, prepare_triangle(a, b, c));
-    QVERIFY(glm::distance(reference.point_m, prepared.point_m) < 1e-5f);
-    QVERIFY(glm::distance(reference.barycentric, prepared.barycentric) < 1e-4f);
-    const auto& w = reference.barycentric;
-    if (w.x > 0.0f && w.y > 0.0f && w.z > 0.0f)
-      ++inside;
+  constexpr int n = 64;
+  std::vector<std::array<glm::vec3, 3>> triangles(n);
+  TriangleBatch batch;
+  batch.resize(n);
+  for (int i = 0; i < n; ++i) {
+    triangles[i] = {random_vec(rng, 0.3f), random_vec(rng, 0.3f), random_vec(rng, 0.3f)};
+    if (i == 5)
+      triangles[i][2] = 2.0f * triangles[i][1] - triangles[i][0];  // collinear
+    if (i == 9)
+      triangles[i][1] = triangles[i][0];  // repeated vertex
+    batch.set(i, triangles[i][0], triangles[i][1], triangles[i][2]);
   }
-  QVERIFY(inside > 200);  // the fast path was exercised
+  TriangleBatch::Hits hits;
+  hits.resize(n);
+  int inside = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const glm::vec3 p = random_vec(rng, 0.4f);
+    batch.closest_points(p, hits);
+    for (int i = 0; i < n; ++i) {
+      const auto& [a, b, c] = triangles[i];
+      const TrianglePoint reference = closest_point_on_triangle(p, a, b, c);
+      const glm::vec3 got(hits.x[i], hits.y[i], hits.z[i]);
+      // Float rounding along an edge grows with the distance to p: 1e-5 m + 5e-5 of it.
+      const float tolerance = 1e-5f + 5e-5f * glm::distance(p, got);
+      QVERIFY2(glm::distance(got, reference.point_m) < tolerance,
+               qPrintable(QString("triangle %1, trial %2: %3 m apart")
+                              .arg(i)
+                              .arg(trial)
+                              .arg(glm::distance(got, reference.point_m))));
+      const glm::vec3 rebuilt = (1.0f - hits.v[i] - hits.w[i]) * a + hits.v[i] * b + hits.w[i] * c;
+      QVERIFY(glm::distance(rebuilt, got) < tolerance);
+      const auto& w = reference.barycentric;
+      if (w.x > 0.0f && w.y > 0.0f && w.z > 0.0f)
+        ++inside;
+    }
+  }
+  QVERIFY(inside > 1000);  // both the face and the edge cases were exercised
   // A repeated vertex: a zero-length edge must not divide by zero.
   const TrianglePoint repeated =
       closest_point_on_triangle({0.5f, 1.0f, 0.0f}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0});
   QVERIFY(glm::distance(repeated.point_m, glm::vec3(0.5f, 0.0f, 0.0f)) < 1e-6f);
-  QVERIFY(std::abs(repeated.barycentric.x + repeated.barycentric.y + repeated.barycentric.z -
-                   1.0f) < 1e-6f);
-  // A degenerate triangle takes the region test.
-  const TrianglePoint flat = closest_point_on_triangle(
-      {1.5f, 1.0f, 0.0f}, prepare_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}));
-  QVERIFY(glm::distance(flat.point_m, glm::vec3(1.5f, 0.0f, 0.0f)) < 1e-5f);
 }
 
 QTEST_APPLESS_MAIN(TestClosestPoint)

@@ -189,7 +189,7 @@ void TestEgocentricCoordinates::displacement_in_encoding_pose_matches_the_full_d
   std::mt19937 rng(99);
   BodyState state(*body_);
   std::vector<RigidTransform> global(motion_->skeleton.joint_count());
-  EgocentricCoordinates coordinates;
+  EgocentricCoordinates coordinates, lean_coordinates;
   const Distortion distortions[] = {Distortion::linear_gain(3.0), Distortion::linear_gain(-6.0),
                                     Distortion::exponential(1.0, 0.3).value(),
                                     Distortion::cosine(0.05, 0.4).value()};
@@ -198,8 +198,13 @@ void TestEgocentricCoordinates::displacement_in_encoding_pose_matches_the_full_d
     state.update(*body_, global);
     for (Effector e : kAllEffectors) {
       encode_effector(*body_, state, e, {}, coordinates);
+      EgocentricParams lean;
+      lean.local_parameters = false;  // what the per-frame pipeline encodes
+      encode_effector(*body_, state, e, lean, lean_coordinates);
       const glm::vec3 goal = state.effector_goal_world_m(*body_, e);
       for (const Distortion& d : distortions) {
+        QVERIFY(glm::distance(goal_displacement_in_encoding_pose(coordinates, d),
+                              goal_displacement_in_encoding_pose(lean_coordinates, d)) < 1e-7f);
         const glm::vec3 full = decode_effector(*body_, state, coordinates, d, {}) - goal;
         const glm::vec3 fast = goal_displacement_in_encoding_pose(coordinates, d);
         QVERIFY2(

@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "egoreach/core/body/body_model.h"
-#include "egoreach/core/body/closest_point.h"
+#include "egoreach/core/body/triangle_batch.h"
 #include "egoreach/core/skeleton/pose.h"
 
 namespace egoreach {
@@ -20,7 +20,7 @@ struct BodyState {
   // Per triangle: its local frame (columns: first edge, in-plane normal to it, outward
   // normal); the displacement vectors v_i are stored in this frame so they turn with the body.
   std::vector<glm::mat3> triangle_frames;
-  std::vector<PreparedTriangle> prepared_triangles;  // for the closest-point queries
+  TriangleBatch triangle_batch;  // the triangles prepared for closest-point queries
   std::vector<glm::vec3> capsule_start_world_m;
   std::vector<glm::vec3> capsule_end_world_m;
   // Per capsule: a frame whose second axis is the capsule axis; the rest of it follows the

@@ -1,9 +1,9 @@
 #pragma once
 // Closest-point queries on the body's surface elements (Ericson, "Real-Time Collision
 // Detection", 5.1). All inputs and outputs are in one common frame (world, metres).
-// Inline: they run some fifty times per effector and frame. Each query also returns the element's
-// local parameters, so the point can be rebuilt on another body: barycentric coordinates on a
-// triangle, the axial parameter on a segment.
+// Inline: the encoding refines near elements with them every frame. Each query also returns the
+// element's local parameters, so the point can be rebuilt on another body: barycentric coordinates
+// on a triangle, the axial parameter on a segment.
 
 #include <algorithm>
 #include <cmath>
@@ -96,80 +96,6 @@ inline TrianglePoint closest_point_on_triangle(glm::vec3 p, glm::vec3 a, glm::ve
   const float v = vb / denom;
   const float w = vc / denom;
   return {a + ab * v + ac * w, {1.0f - v - w, v, w}};
-}
-
-// A triangle prepared once per frame for many queries: its plane's dual basis gives the
-// barycentric coordinates of p's projection in two dot products. Inside, that is the
-// answer; outside, the nearest point lies on an edge whose line separates the projection
-// from the triangle (those with a negative weight), so at most two edges are tried,
-// without Ericson's region tests.
-struct PreparedTriangle {
-  glm::vec3 a, b, c;
-  glm::vec3 ab, ac, bc;
-  glm::vec3 dual_b, dual_c;  // dot(dual_b, q - a) is q's weight of b (of c), for q in the plane
-  float inv_ab2, inv_ac2, inv_bc2;  // 1 / squared edge lengths
-  bool degenerate;
-};
-
-inline PreparedTriangle prepare_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-  PreparedTriangle t{};
-  t.a = a;
-  t.b = b;
-  t.c = c;
-  t.ab = b - a;
-  t.ac = c - a;
-  t.bc = c - b;
-  const float d00 = glm::dot(t.ab, t.ab), d01 = glm::dot(t.ab, t.ac), d11 = glm::dot(t.ac, t.ac);
-  const float det = d00 * d11 - d01 * d01;
-  t.degenerate = !(det > 1e-12f * d00 * d11);
-  if (!t.degenerate) {
-    const float inv = 1.0f / det;
-    t.dual_b = (d11 * t.ab - d01 * t.ac) * inv;
-    t.dual_c = (d00 * t.ac - d01 * t.ab) * inv;
-    t.inv_ab2 = 1.0f / d00;
-    t.inv_ac2 = 1.0f / d11;
-    t.inv_bc2 = 1.0f / glm::dot(t.bc, t.bc);
-  }
-  return t;
-}
-
-// Written on scalars: GLM's vec3 temporaries cost twice the instructions here, and this
-// runs for every element, effector and frame.
-inline TrianglePoint closest_point_on_triangle(glm::vec3 p, const PreparedTriangle& t) {
-  if (t.degenerate)
-    return closest_point_on_triangle(p, t.a, t.b, t.c);
-  const float apx = p.x - t.a.x, apy = p.y - t.a.y, apz = p.z - t.a.z;
-  const float v = t.dual_b.x * apx + t.dual_b.y * apy + t.dual_b.z * apz;
-  const float w = t.dual_c.x * apx + t.dual_c.y * apy + t.dual_c.z * apz;
-  const float u = 1.0f - v - w;
-  if (u >= 0.0f && v >= 0.0f && w >= 0.0f) {
-    return {{t.a.x + v * t.ab.x + w * t.ac.x, t.a.y + v * t.ab.y + w * t.ac.y,
-             t.a.z + v * t.ab.z + w * t.ac.z},
-            {u, v, w}};
-  }
-  // Beyond one or two edges: the nearest of their closest points.
-  TrianglePoint best{};
-  float best_d2 = INFINITY;
-  const auto consider = [&](glm::vec3 origin, glm::vec3 edge, float inv_length2, float ox, float oy,
-                            float oz, int from, int to) {
-    const float s = std::clamp((ox * edge.x + oy * edge.y + oz * edge.z) * inv_length2, 0.0f, 1.0f);
-    const float dx = ox - s * edge.x, dy = oy - s * edge.y, dz = oz - s * edge.z;
-    const float d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best.point_m = {origin.x + s * edge.x, origin.y + s * edge.y, origin.z + s * edge.z};
-      best.barycentric = glm::vec3(0.0f);
-      best.barycentric[from] = 1.0f - s;
-      best.barycentric[to] = s;
-    }
-  };
-  if (w < 0.0f)
-    consider(t.a, t.ab, t.inv_ab2, apx, apy, apz, 0, 1);
-  if (v < 0.0f)
-    consider(t.a, t.ac, t.inv_ac2, apx, apy, apz, 0, 2);
-  if (u < 0.0f)
-    consider(t.b, t.bc, t.inv_bc2, p.x - t.b.x, p.y - t.b.y, p.z - t.b.z, 1, 2);
-  return best;
 }
 
 }  // namespace egoreach

@@ -30,6 +30,10 @@ struct EgocentricParams {
   // Scale |v_i| by the kinematic path from element i to the effector (Molla's tau), for
   // decoding on a body of other proportions. Needless (and skipped) on the same body.
   bool normalise_by_path = false;
+  // Store each element's local parameters (surface point, frame directions), which decoding
+  // on another pose or body needs. The same-pose path (goal_displacement_in_encoding_pose,
+  // the per-frame pipeline) uses only gaps, weights and world directions and skips them.
+  bool local_parameters = true;
 };
 
 // One element's share of an effector's goal.
@@ -50,6 +54,7 @@ struct EgocentricCoordinates {
   std::vector<ElementCoordinate> elements;  // sized once, reused every frame
   float nearest_gap_m = 0.0f;               // the smallest gap: < ~1 cm is a self-contact
   int nearest_element = -1;
+  TriangleBatch::Hits triangle_hits;  // scratch of encode_effector
 };
 
 // Reserves room for every element of the body, so that encode() never allocates.
