@@ -23,6 +23,7 @@ add_library(egoreach_db STATIC
   src/motion_format.cpp
   src/output_path.cpp
   src/password_hasher.cpp
+  src/patient_record.cpp
   src/patients.cpp
   src/principal.cpp
   src/programs.cpp

@@ -7,6 +7,7 @@
 
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/calibrations.h"
+#include "egoreach/db/patient_record.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
@@ -66,29 +67,13 @@ std::string csv_field(const std::string& value) {
 
 Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
                                      std::int64_t patient_id, bool identified) {
-  if (Status s = require_staff(who, "export patient data"); !s)
-    return make_error(s.error());
-  auto patient = PatientRepository(db).get(who, patient_id);
-  if (!patient)
-    return make_error(patient.error());
-  auto sessions = SessionRepository(db).list_for_patient(who, patient_id);
-  if (!sessions)
-    return make_error(sessions.error());
-  auto trials = TrialRepository(db).list_for_patient(who, patient_id);
-  if (!trials)
-    return make_error(trials.error());
-  auto questionnaires = QuestionnaireRepository(db).list_for_patient(who, patient_id);
-  if (!questionnaires)
-    return make_error(questionnaires.error());
-  auto assessments = AssessmentRepository(db).list_for_patient(who, patient_id);
-  if (!assessments)
-    return make_error(assessments.error());
-  auto staircases = StaircaseRunRepository(db).list_for_patient(who, patient_id);
-  if (!staircases)
-    return make_error(staircases.error());
+  auto loaded = load_patient_record(db, who, patient_id);
+  if (!loaded)
+    return make_error(loaded.error());
+  const PatientRecord& record = loaded.value();
 
-  const std::string pseudonym = patient.value().data.pseudonym;
-  const std::string name = patient.value().data.full_name.value_or("");
+  const std::string pseudonym = record.patient.data.pseudonym;
+  const std::string name = record.patient.data.full_name.value_or("");
   auto id_columns = [&](std::vector<std::string> header) {
     header.insert(header.begin(), "pseudonym");
     if (identified)
@@ -104,7 +89,7 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
 
   CsvExport out;
   Table s(id_columns({"session_id", "game", "status", "started_at", "ended_at", "program_id"}));
-  for (const Session& x : sessions.value()) {
+  for (const Session& x : record.sessions) {
     s.row(id_values({integer(x.id), x.game, std::string(session_status_name(x.status)),
                      iso_time(x.started_at_ms), x.ended_at_ms ? iso_time(*x.ended_at_ms) : "",
                      x.program_id ? integer(*x.program_id) : ""}));
@@ -115,7 +100,7 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
       id_columns({"session_id", "trial_index", "started_at", "ended_at", "target_x_m", "target_y_m",
                   "target_z_m", "gain_db", "success", "movement_time_s", "peak_speed_m_s",
                   "path_length_ratio", "sparc", "ldlj", "detected", "details"}));
-  for (const Trial& x : trials.value()) {
+  for (const Trial& x : record.trials) {
     const TrialRecord& r = x.record;
     t.row(id_values({integer(r.session_id), integer(r.trial_index), iso_time(r.started_at_ms),
                      iso_time(r.ended_at_ms), num(r.target_pos_world_m.x),
@@ -127,19 +112,19 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
   out.trials = t.take();
 
   Table c(id_columns({"kind", "instrument", "scale", "score", "unit", "at", "session_id"}));
-  for (const QuestionnaireResponse& q : questionnaires.value()) {
+  for (const QuestionnaireResponse& q : record.questionnaires) {
     for (const auto& [scale, score] : q.data.scores) {
       c.row(id_values({"questionnaire", q.data.instrument, scale, num(score), "score",
                        iso_time(q.answered_at_ms),
                        q.data.session_id ? integer(*q.data.session_id) : ""}));
     }
   }
-  for (const Assessment& a : assessments.value()) {
+  for (const Assessment& a : record.assessments) {
     c.row(id_values({"clinical_assessment", a.data.instrument, a.data.side, num(a.data.score),
                      a.data.instrument == "box_and_block" ? "blocks/min" : "score",
                      iso_time(a.assessed_at_ms), ""}));
   }
-  for (const StaircaseRun& r : staircases.value()) {
+  for (const StaircaseRun& r : record.staircases) {
     c.row(
         id_values({"jnd", r.data.method, "jnd", num(r.data.jnd_db), "dB", iso_time(r.created_at_ms),
                    r.data.session_id ? integer(*r.data.session_id) : ""}));

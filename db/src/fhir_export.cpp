@@ -9,6 +9,7 @@
 #include <QUuid>
 
 #include "egoreach/db/assessments.h"
+#include "egoreach/db/patient_record.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
@@ -98,32 +99,15 @@ const char* procedure_status(SessionStatus s) {
 
 Result<std::string> export_patient_fhir(const Database& db, const Principal& who,
                                         std::int64_t patient_id, bool identified) {
-  if (Status s = require_staff(who, "export patient data"); !s)
-    return make_error(s.error());
-  auto patient = PatientRepository(db).get(who, patient_id);
-  if (!patient)
-    return make_error(patient.error());
-  auto sessions = SessionRepository(db).list_for_patient(who, patient_id);
-  if (!sessions)
-    return make_error(sessions.error());
-  TrialRepository trial_repo(db);
-  auto progress = trial_repo.progress(who, patient_id);
+  auto loaded = load_patient_record(db, who, patient_id);
+  if (!loaded)
+    return make_error(loaded.error());
+  const PatientRecord& record = loaded.value();
+  auto progress = TrialRepository(db).progress(who, patient_id);
   if (!progress)
     return make_error(progress.error());
-  auto trials = trial_repo.list_for_patient(who, patient_id);
-  if (!trials)
-    return make_error(trials.error());
-  auto questionnaires = QuestionnaireRepository(db).list_for_patient(who, patient_id);
-  if (!questionnaires)
-    return make_error(questionnaires.error());
-  auto assessments = AssessmentRepository(db).list_for_patient(who, patient_id);
-  if (!assessments)
-    return make_error(assessments.error());
-  auto staircases = StaircaseRunRepository(db).list_for_patient(who, patient_id);
-  if (!staircases)
-    return make_error(staircases.error());
 
-  const PatientData& p = patient.value().data;
+  const PatientData& p = record.patient.data;
   const std::string key = "patient/" + p.pseudonym;
   BundleBuilder bundle;
   const QString patient_uuid = uuid_for(key);
@@ -144,7 +128,7 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
     int n_sparc = 0, n_ldlj = 0;
   };
   std::map<std::int64_t, Sums> sums;
-  for (const Trial& t : trials.value()) {
+  for (const Trial& t : record.trials) {
     Sums& s = sums[t.record.session_id];
     if (t.record.sparc) {
       s.sparc += *t.record.sparc;
@@ -159,7 +143,7 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
   for (const SessionProgress& sp : progress.value())
     by_session[sp.session_id] = sp;
 
-  for (const Session& s : sessions.value()) {
+  for (const Session& s : record.sessions) {
     const std::string skey = key + "/session/" + std::to_string(s.id);
     const QString proc_uuid = uuid_for(skey);
     QJsonObject period{{"start", when(s.started_at_ms)}};
@@ -215,7 +199,7 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
     }
   }
 
-  for (const StaircaseRun& r : staircases.value()) {
+  for (const StaircaseRun& r : record.staircases) {
     QJsonObject o =
         observation(patient_uuid, local_code("jnd", "Detection threshold of movement distortion"),
                     when(r.created_at_ms));
@@ -229,7 +213,7 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
     bundle.add(uuid_for(key + "/staircase/" + std::to_string(r.id)), o);
   }
 
-  for (const Assessment& a : assessments.value()) {
+  for (const Assessment& a : record.assessments) {
     const bool bbt = a.data.instrument == "box_and_block";
     const std::string code = a.data.instrument;
     QJsonObject o =
@@ -243,7 +227,7 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
     bundle.add(uuid_for(key + "/assessment/" + std::to_string(a.id)), o);
   }
 
-  for (const QuestionnaireResponse& q : questionnaires.value()) {
+  for (const QuestionnaireResponse& q : record.questionnaires) {
     const std::string qkey = key + "/questionnaire/" + std::to_string(q.id);
     const QString qr_uuid = uuid_for(qkey);
     QJsonArray items;
