@@ -11,6 +11,7 @@ packages=(
   libgl-dev libgl1-mesa-dri libglx-mesa0 mesa-utils xvfb xauth
   libgtest-dev libbenchmark-dev clang-format
   postgresql
+  qemu-user
   nodejs
 )
 

@@ -3,6 +3,12 @@ egoreach_add_test(test_cli_staircase SOURCES test_cli_staircase.cpp LABEL app)
 add_dependencies(test_cli_staircase egoreach-cli)
 egoreach_add_test(test_cli_motion SOURCES test_cli_motion.cpp LIBRARIES egoreach::core LABEL app)
 add_dependencies(test_cli_motion egoreach-cli)
+# An emulated CPU without AVX2, to run the SSE2 build of the vectorised loops.
+find_program(EGOREACH_QEMU_X86_64 qemu-x86_64)
+if(EGOREACH_QEMU_X86_64 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_definitions(test_cli_motion PRIVATE
+    EGOREACH_QEMU_X86_64="${EGOREACH_QEMU_X86_64}")
+endif()
 egoreach_add_test(test_cli_db SOURCES test_cli_db.cpp LIBRARIES egoreach::db LABEL app)
 add_dependencies(test_cli_db egoreach-cli)
 egoreach_add_test(test_cli_metrics SOURCES test_cli_metrics.cpp LABEL app)

@@ -17,6 +17,7 @@ class TestCliMotion : public QObject {
   void distort_at_zero_db_reproduces_the_input();
   void distort_amplifies_and_keeps_layout();
   void retarget_puts_the_hand_on_the_target_face();
+  void distort_writes_the_same_file_on_a_cpu_without_avx2();
   void bad_input_is_a_clear_error();
 
  private:
@@ -24,9 +25,17 @@ class TestCliMotion : public QObject {
     int exit_code;
     QString out, err;
   };
-  Run cli(const QStringList& args) {
+  // Runs egoreach-cli, or `launcher` with egoreach-cli as its first argument.
+  Run cli(const QStringList& args, const QString& launcher = {},
+          const QStringList& launcher_args = {},
+          const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
+    const QString program = QString(EGOREACH_BIN_DIR) + "/egoreach-cli";
     QProcess process;
-    process.start(QString(EGOREACH_BIN_DIR) + "/egoreach-cli", args);
+    process.setProcessEnvironment(environment);
+    if (launcher.isEmpty())
+      process.start(program, args);
+    else
+      process.start(launcher, launcher_args + QStringList{program} + args);
     process.waitForFinished(120000);
     return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
             QString::fromUtf8(process.readAllStandardError())};
@@ -34,14 +43,6 @@ class TestCliMotion : public QObject {
   QTemporaryDir dir_;
   QString tmp(const char* name) { return dir_.filePath(name); }
 };
-
-namespace {
-std::vector<RigidTransform> fk(const BvhMotion& motion, int frame) {
-  std::vector<RigidTransform> global(motion.skeleton.joint_count());
-  compute_global_transforms(motion.skeleton, motion.pose_at(frame), global);
-  return global;
-}
-}  // namespace
 
 void TestCliMotion::version() {
   const Run run = cli({"--version"});
@@ -71,7 +72,7 @@ void TestCliMotion::distort_at_zero_db_reproduces_the_input() {
   }
   float worst = 0.0f;
   for (int f = 0; f < input.frame_count; ++f) {
-    const auto a = fk(input, f), b = fk(out, f);
+    const auto a = global_transforms_at(input, f), b = global_transforms_at(out, f);
     for (std::size_t j = 0; j < a.size(); ++j)
       worst = std::max(worst, glm::distance(a[j].translation_m, b[j].translation_m));
   }
@@ -92,7 +93,7 @@ void TestCliMotion::distort_amplifies_and_keeps_layout() {
   const JointIndex right_hand = input.skeleton.find("RightHand");
   float right_moved = 0.0f;
   for (int f = 0; f < input.frame_count; f += 10) {
-    const auto a = fk(input, f), b = fk(out, f);
+    const auto a = global_transforms_at(input, f), b = global_transforms_at(out, f);
     QVERIFY(glm::distance(a[left_hand].translation_m, b[left_hand].translation_m) < 1e-5f);
     right_moved = std::max(right_moved,
                            glm::distance(a[right_hand].translation_m, b[right_hand].translation_m));
@@ -129,13 +130,13 @@ void TestCliMotion::retarget_puts_the_hand_on_the_target_face() {
   EgocentricCoordinates a, b;
   int face_frames = 0;
   for (int f = 0; f < source.frame_count; f += 4) {
-    source_state.update(source_body, fk(source, f));
+    source_state.update(source_body, global_transforms_at(source, f));
     encode_effector(source_body, source_state, Effector::kRightHand, {}, a);
     if (a.nearest_gap_m > 0.06f ||
         source_body.element_role(a.nearest_element) != HumanoidJoint::kHead)
       continue;
     ++face_frames;
-    target_state.update(target_body, fk(out, f));
+    target_state.update(target_body, global_transforms_at(out, f));
     encode_effector(target_body, target_state, Effector::kRightHand, {}, b);
     QVERIFY2(
         target_body.element_role(b.nearest_element) == HumanoidJoint::kHead,
@@ -144,6 +145,37 @@ void TestCliMotion::retarget_puts_the_hand_on_the_target_face() {
              qPrintable(QString("frame %1: gap %2 m").arg(f).arg(b.nearest_gap_m)));
   }
   QVERIFY(face_frames > 30);
+}
+
+// The loops over the body's elements are built for AVX2 and for plain x86-64
+// (core/src/simd/vector_clones.h) and must compute the same floats. distort runs natively
+// and on an emulated CPU without AVX2 (qemu's Nehalem model). On an AVX2 CPU glibc's libm
+// picks FMA builds of sin, atan2 and the like, which may round the last bit differently;
+// the native run is told not to, so that the comparison is of EgoReach's own code.
+void TestCliMotion::distort_writes_the_same_file_on_a_cpu_without_avx2() {
+  EGOREACH_REQUIRE_MOCAP();
+#ifndef EGOREACH_QEMU_X86_64
+  QSKIP("qemu-x86_64 not found at configure time (scripts/install-dependencies.sh installs it)");
+#else
+  const QString in = QString::fromStdString(mocap_path("source_animation-boca.bvh"));
+  const QString body = QString::fromStdString(mocap_path("source_surface.csv"));
+  const QStringList args = {"--gain-db", "3",           "--body",
+                            body,        "--effectors", "LeftHand,RightHand,LeftFoot,RightFoot"};
+  QProcessEnvironment without_fma = QProcessEnvironment::systemEnvironment();
+  without_fma.insert("GLIBC_TUNABLES", "glibc.cpu.hwcaps=-AVX2,-FMA");
+  const Run native = cli(QStringList{"distort", "--in", in, "--out", tmp("native.bvh")} + args, {},
+                         {}, without_fma);
+  QVERIFY2(native.exit_code == 0, qPrintable(native.err));
+  const Run emulated = cli(QStringList{"distort", "--in", in, "--out", tmp("sse2.bvh")} + args,
+                           EGOREACH_QEMU_X86_64, {"-cpu", "Nehalem"});
+  QVERIFY2(emulated.exit_code == 0, qPrintable(emulated.err));
+  QFile native_file(tmp("native.bvh")), emulated_file(tmp("sse2.bvh"));
+  QVERIFY(native_file.open(QIODevice::ReadOnly) && emulated_file.open(QIODevice::ReadOnly));
+  const QByteArray native_bytes = native_file.readAll();
+  QVERIFY(native_bytes.size() > 100000);
+  QVERIFY2(native_bytes == emulated_file.readAll(),
+           "the AVX2 and the SSE2 builds of the element loops wrote different motions");
+#endif
 }
 
 void TestCliMotion::bad_input_is_a_clear_error() {

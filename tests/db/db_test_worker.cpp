@@ -3,9 +3,11 @@
 //                                  joints each) forever through the background writer,
 //                                  printing "session S" then "committed trial N" (flushed)
 //                                  after each commit; the test kills it with SIGKILL.
-//   game DB PATIENT SECONDS        commit trials for SECONDS, print "done trials N".
+//   game DB PATIENT SECONDS        commit trials for SECONDS (and at least kMinimumRounds),
+//                                  print "done trials N".
 //   dashboard DB PATIENT SECONDS   read the patient list and progress and change the
-//                                  patient's notes for SECONDS, print "done reads R writes W".
+//                                  patient's notes every fifth read, for SECONDS (and at
+//                                  least kMinimumRounds reads), print "done reads R writes W".
 // Any error: "error <message>" on stdout and exit status 1.
 #include <chrono>
 #include <cstdio>
@@ -21,6 +23,10 @@ using namespace egoreach;
 using namespace egoreach::db;
 
 namespace {
+
+// The work each side does however slow the machine: the test checks both made progress
+// while the other ran, and a loaded CI machine may give a side only a few rounds per second.
+constexpr int kMinimumRounds = 25;
 
 int fail(const std::string& message) {
   std::printf("error %s\n", message.c_str());
@@ -82,7 +88,7 @@ int game(const std::string& path, std::int64_t patient, double seconds) {
   TrialRepository trials(db.value());
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int n = 0;
-  while (std::chrono::steady_clock::now() < end) {
+  while (std::chrono::steady_clock::now() < end || n < kMinimumRounds) {
     auto id = trials.commit(who, make_trial(session.value().id, n));
     if (!id)
       return fail(id.error());
@@ -104,7 +110,7 @@ int dashboard(const std::string& path, std::int64_t patient, double seconds) {
   TrialRepository trials(db.value());
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int reads = 0, writes = 0;
-  while (std::chrono::steady_clock::now() < end) {
+  while (std::chrono::steady_clock::now() < end || reads < kMinimumRounds) {
     auto list = patients.list(who);
     if (!list)
       return fail(list.error());

@@ -1,1 +1,2 @@
 target_sources(egoreach_core PRIVATE egocentric_coordinates.cpp)
+egoreach_vectorised_sources(egocentric_coordinates.cpp)

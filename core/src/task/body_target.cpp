@@ -56,7 +56,8 @@ glm::vec3 target_position_world_m(const BodyModel& body, const BodyState& state,
       const auto c = static_cast<std::size_t>(target.capsule);
       const glm::vec3 a = state.capsule_start_world_m[c];
       const glm::vec3 b = state.capsule_end_world_m[c];
-      const glm::vec3 outward = glm::normalize(state.capsule_frames[c] * target.direction_capsule);
+      const glm::vec3 outward =
+          glm::normalize(state.capsule_frame(target.capsule) * target.direction_capsule);
       return a + target.axial_fraction * (b - a) + body.capsules[c].radius_m * outward;
     }
     case TargetPlacement::kAir:

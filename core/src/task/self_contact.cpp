@@ -4,7 +4,9 @@ namespace egoreach::task {
 
 SelfContact detect_self_contact(const BodyModel& body, const BodyState& state, Effector effector,
                                 EgocentricCoordinates& scratch, float threshold_m) {
-  encode_effector(body, state, effector, EgocentricParams{}, scratch);
+  EgocentricParams gaps_only;  // only the gaps count: any state will do, frames or not
+  gaps_only.local_parameters = false;
+  encode_effector(body, state, effector, gaps_only, scratch);
   SelfContact contact;
   contact.gap_m = scratch.nearest_gap_m;
   contact.element = scratch.nearest_element;

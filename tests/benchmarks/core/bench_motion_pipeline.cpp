@@ -66,22 +66,34 @@ BENCHMARK(BM_Pipeline_FourLimbs)
       return s[s.size() / 2];
     });
 
-void BM_EncodeRightHand(benchmark::State& state) {
+// With local parameters (what decoding on another body needs), or as the pipeline encodes
+// (gaps, weights and world directions only).
+void encode_right_hand(benchmark::State& state, bool local_parameters) {
   const Fixture* f = fixture();
   if (!f)
     return state.SkipWithError("../shared/mocap not found");
-  BodyState body_state(f->body);
+  BodyState body_state(f->body, local_parameters ? BodyState::Detail::kSurfaceAndFrames
+                                                 : BodyState::Detail::kSurface);
   std::vector<RigidTransform> global(f->motion.skeleton.joint_count());
   compute_global_transforms(f->motion.skeleton, f->poses[400], global);
   body_state.update(f->body, global);
   EgocentricCoordinates coordinates;
   reserve_coordinates(f->body, coordinates);
+  EgocentricParams params;
+  params.local_parameters = local_parameters;
   for (auto _ : state) {
-    encode_effector(f->body, body_state, Effector::kRightHand, {}, coordinates);
-    benchmark::DoNotOptimize(coordinates.elements.data());
+    encode_effector(f->body, body_state, Effector::kRightHand, params, coordinates);
+    benchmark::DoNotOptimize(coordinates.weight.data());
   }
 }
+void BM_EncodeRightHand(benchmark::State& state) {
+  encode_right_hand(state, true);
+}
 BENCHMARK(BM_EncodeRightHand);
+void BM_EncodeRightHand_SamePose(benchmark::State& state) {
+  encode_right_hand(state, false);
+}
+BENCHMARK(BM_EncodeRightHand_SamePose);
 
 void BM_DecodeRightHand(benchmark::State& state) {
   const Fixture* f = fixture();
@@ -113,11 +125,11 @@ void BM_LimbIk(benchmark::State& state) {
 }
 BENCHMARK(BM_LimbIk);
 
-void BM_BodyStateUpdate(benchmark::State& state) {
+void body_state_update(benchmark::State& state, BodyState::Detail detail) {
   const Fixture* f = fixture();
   if (!f)
     return state.SkipWithError("../shared/mocap not found");
-  BodyState body_state(f->body);
+  BodyState body_state(f->body, detail);
   std::vector<RigidTransform> global(f->motion.skeleton.joint_count());
   compute_global_transforms(f->motion.skeleton, f->poses[400], global);
   for (auto _ : state) {
@@ -125,7 +137,14 @@ void BM_BodyStateUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(body_state.point_pos_world_m.data());
   }
 }
+void BM_BodyStateUpdate(benchmark::State& state) {
+  body_state_update(state, BodyState::Detail::kSurfaceAndFrames);
+}
 BENCHMARK(BM_BodyStateUpdate);
+void BM_BodyStateUpdate_Surface(benchmark::State& state) {
+  body_state_update(state, BodyState::Detail::kSurface);
+}
+BENCHMARK(BM_BodyStateUpdate_Surface);
 
 }  // namespace
 

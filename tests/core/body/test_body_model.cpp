@@ -19,6 +19,7 @@ class TestBodyModel : public QObject {
   void triangles_face_outwards();
   void proportions_body_is_close_to_the_calibration();
   void effectors_skip_their_own_limb();
+  void surface_state_matches_the_full_state();
 };
 
 namespace {
@@ -94,8 +95,7 @@ void TestBodyModel::calibrated_source_body_is_plausible() {
   const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
   QCOMPARE(body.triangles.size(), std::size_t(37));
   QCOMPARE(body.capsules.size(), std::size_t(8));
-  std::vector<RigidTransform> global(motion.skeleton.joint_count());
-  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  const std::vector<RigidTransform> global = global_transforms_at(motion, 0);
   BodyState state(body);
   state.update(body, global);
   const glm::vec3 head = global[body.humanoid[HumanoidJoint::kHead]].translation_m;
@@ -110,8 +110,7 @@ void TestBodyModel::triangles_face_outwards() {
   EGOREACH_REQUIRE_MOCAP();
   const BvhMotion motion = load_motion("source_animation-boca.bvh");
   const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
-  std::vector<RigidTransform> global(motion.skeleton.joint_count());
-  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  const std::vector<RigidTransform> global = global_transforms_at(motion, 0);
   BodyState state(body);
   state.update(body, global);
   const glm::vec3 head = global[body.humanoid[HumanoidJoint::kHead]].translation_m;
@@ -137,8 +136,7 @@ void TestBodyModel::proportions_body_is_close_to_the_calibration() {
   const BodyModel calibrated = load_calibrated_body(motion, "source_surface.csv");
   auto estimated = build_body_from_proportions(motion.skeleton, motion.pose_at(0));
   QVERIFY2(estimated.ok(), estimated.ok() ? "" : estimated.error().c_str());
-  std::vector<RigidTransform> global(motion.skeleton.joint_count());
-  compute_global_transforms(motion.skeleton, motion.pose_at(0), global);
+  const std::vector<RigidTransform> global = global_transforms_at(motion, 0);
   BodyState a(calibrated), b(estimated.value());
   a.update(calibrated, global);
   b.update(estimated.value(), global);
@@ -164,6 +162,43 @@ void TestBodyModel::effectors_skip_their_own_limb() {
       continue;
     const HumanoidJoint role = body.element_role(element);
     QVERIFY(role != HumanoidJoint::kRightUpperArm && role != HumanoidJoint::kRightLowerArm);
+  }
+}
+
+void TestBodyModel::surface_state_matches_the_full_state() {
+  // The per-frame pipeline's lean state (no triangle frames) has the same surface as the
+  // full one, and capsule frames are right-handed orthonormal frames along the axis.
+  EGOREACH_REQUIRE_MOCAP();
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
+  const std::vector<RigidTransform> global = global_transforms_at(motion, 400);
+  BodyState full(body);
+  BodyState lean(body, BodyState::Detail::kSurface);
+  full.update(body, global);
+  lean.update(body, global);
+  QVERIFY(full.has_frames());
+  QVERIFY(!lean.has_frames());
+  QVERIFY(lean.triangle_frames.empty());
+  QCOMPARE(lean.point_pos_world_m, full.point_pos_world_m);
+  for (int t = 0; t < static_cast<int>(body.triangles.size()); ++t) {
+    QCOMPARE(lean.triangle_batch.normal(t), full.triangle_batch.normal(t));
+    QVERIFY(glm::distance(full.triangle_frames[t][2], full.triangle_batch.normal(t)) < 1e-6f);
+    const auto& idx = body.triangles[t].points;
+    const glm::vec3 cross =
+        glm::cross(full.point_pos_world_m[idx[1]] - full.point_pos_world_m[idx[0]],
+                   full.point_pos_world_m[idx[2]] - full.point_pos_world_m[idx[0]]);
+    QVERIFY(glm::distance(glm::normalize(cross), full.triangle_batch.normal(t)) < 1e-5f);
+  }
+  for (int c = 0; c < static_cast<int>(body.capsules.size()); ++c) {
+    const glm::mat3 frame = lean.capsule_frame(c);
+    const glm::vec3 axis =
+        glm::normalize(lean.capsule_end_world_m[c] - lean.capsule_start_world_m[c]);
+    QVERIFY(glm::distance(frame[1], axis) < 1e-5f);
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY(std::abs(glm::length(frame[i]) - 1.0f) < 1e-5f);
+      QVERIFY(std::abs(glm::dot(frame[i], frame[(i + 1) % 3])) < 1e-5f);
+    }
+    QVERIFY(glm::dot(glm::cross(frame[0], frame[1]), frame[2]) > 0.999f);
   }
 }
 

@@ -1,6 +1,7 @@
 // Egocentric encoding and decoding on the real performer's calibrated body.
 #include <QtTest>
 
+#include <algorithm>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -93,12 +94,17 @@ void TestEgocentricCoordinates::weights_are_normalised_and_favour_near_elements(
   encode_effector(*body_, state, Effector::kRightHand, p2, k2);
   double sum = 0.0;
   float nearest_weight_1 = 0.0f, nearest_weight_2 = 0.0f;
-  for (std::size_t i = 0; i < k2.elements.size(); ++i) {
-    sum += k2.elements[i].weight;
-    if (k2.elements[i].element == k2.nearest_element) {
-      nearest_weight_1 = k1.elements[i].weight;
-      nearest_weight_2 = k2.elements[i].weight;
+  for (const int e : k2.elements) {
+    sum += k2.weight[e];
+    if (e == k2.nearest_element) {
+      nearest_weight_1 = k1.weight[e];
+      nearest_weight_2 = k2.weight[e];
     }
+  }
+  // The effector's own limb is not encoded against: it has no weight.
+  for (int e = 0; e < body_->element_count(); ++e) {
+    if (std::find(k2.elements.begin(), k2.elements.end(), e) == k2.elements.end())
+      QCOMPARE(k2.weight[e], 0.0f);
   }
   QVERIFY(std::abs(sum - 1.0) < 1e-5);
   // The thesis's k = 2 gives nearby parts more importance than Molla's k = 1.
@@ -117,15 +123,11 @@ void TestEgocentricCoordinates::a_touch_is_never_moved() {
   state.update(*body_, global);
   EgocentricCoordinates coordinates;
   encode_effector(*body_, state, Effector::kRightHand, {}, coordinates);
-  const ElementCoordinate* nearest = nullptr;
-  for (const auto& c : coordinates.elements) {
-    if (c.element == coordinates.nearest_element)
-      nearest = &c;
-  }
-  QVERIFY(nearest);
-  const glm::vec3 direction = state.triangle_frames[nearest->element] * nearest->direction_local;
+  QVERIFY(body_->is_triangle(coordinates.nearest_element));
+  const ElementCoordinate nearest = coordinates.at(coordinates.nearest_element);
+  const glm::vec3 direction = state.triangle_frames[nearest.element] * nearest.direction_local;
   const JointIndex hand = body_->effector(Effector::kRightHand).joint;
-  global[hand].translation_m -= direction * nearest->gap_m;  // now touching
+  global[hand].translation_m -= direction * nearest.gap_m;  // now touching
   state.update(*body_, global);
   encode_effector(*body_, state, Effector::kRightHand, {}, coordinates);
   QVERIFY2(std::abs(coordinates.nearest_gap_m) < 2e-3f,
@@ -156,7 +158,7 @@ void TestEgocentricCoordinates::linear_gain_scales_an_isolated_gap() {
   EgocentricCoordinates coordinates;
   encode_effector(one, state, Effector::kRightHand, {}, coordinates);
   QCOMPARE(int(coordinates.elements.size()), 1);
-  const ElementCoordinate c = coordinates.elements[0];
+  const ElementCoordinate c = coordinates.at(coordinates.elements[0]);
   QVERIFY(c.gap_m > 0.05f);
   const glm::vec3 goal = state.effector_goal_world_m(one, Effector::kRightHand);
   const glm::vec3 decoded =
@@ -177,8 +179,8 @@ void TestEgocentricCoordinates::path_normalisation_cancels_on_the_same_body() {
   params.normalise_by_path = true;
   EgocentricCoordinates coordinates;
   encode_effector(*body_, state, Effector::kRightHand, params, coordinates);
-  for (const auto& c : coordinates.elements)
-    QVERIFY(c.path_length_m > 0.0f);
+  for (const int e : coordinates.elements)
+    QVERIFY(coordinates.path_length_m[e] > 0.0f);
   const glm::vec3 goal = state.effector_goal_world_m(*body_, Effector::kRightHand);
   QVERIFY(glm::distance(decode_effector(*body_, state, coordinates, Distortion::identity(), params),
                         goal) < 1e-5f);

@@ -132,15 +132,13 @@ void TestMotionPipeline::contacts_stay_contacts_under_gain() {
         body_->element_role(c.nearest_element) != HumanoidJoint::kHead) {
       continue;
     }
-    const ElementCoordinate* nearest = nullptr;
-    for (const auto& e : c.elements)
-      nearest = e.element == c.nearest_element ? &e : nearest;
-    const glm::vec3 direction = state.triangle_frames[nearest->element] * nearest->direction_local;
+    const ElementCoordinate nearest = c.at(c.nearest_element);
+    const glm::vec3 direction = state.triangle_frames[nearest.element] * nearest.direction_local;
     LimbIkSolver solver;
     const LimbLengths lengths =
         measure_limb(global, {shape.limb_root, shape.limb_mid, shape.joint});
     LimbIkGoal goal{global[shape.limb_root].translation_m, lengths.upper_m, lengths.lower_m,
-                    global[shape.joint].translation_m - direction * nearest->gap_m,
+                    global[shape.joint].translation_m - direction * nearest.gap_m,
                     global[shape.limb_mid].translation_m};
     const LimbIkSolution solution = solver.solve(goal);
     if (!solution.reached)

@@ -5,9 +5,11 @@
 #include <QtTest>
 
 #include <string>
+#include <vector>
 
 #include "egoreach/core/body/body_builder.h"
 #include "egoreach/core/motion/bvh.h"
+#include "egoreach/core/skeleton/pose.h"
 
 namespace egoreach::test {
 
@@ -40,6 +42,13 @@ inline BodyModel load_calibrated_body(const BvhMotion& motion, const char* calib
   if (!body)
     qFatal("%s", body.error().c_str());
   return std::move(body).value();
+}
+
+// World transforms of every joint at one frame of a recording.
+inline std::vector<RigidTransform> global_transforms_at(const BvhMotion& motion, int frame) {
+  std::vector<RigidTransform> global(motion.skeleton.joint_count());
+  compute_global_transforms(motion.skeleton, motion.pose_at(frame), global);
+  return global;
 }
 
 }  // namespace egoreach::test

@@ -49,18 +49,35 @@ struct ElementCoordinate {
   float path_length_m;        // tau_i (1 when not normalising)
 };
 
+// An effector's goal encoded against the body: one column per quantity of
+// ElementCoordinate, indexed by body element (the triangles, then the capsules), so that
+// encoding and same-pose decoding run as vectorised loops over the whole body. Elements
+// the effector is not encoded against (its own limb) have weight 0. Sized once for a body
+// (reserve_coordinates), then reused every frame without allocating.
 struct EgocentricCoordinates {
   Effector effector = Effector::kRightHand;
-  std::vector<ElementCoordinate> elements;  // sized once, reused every frame
-  float nearest_gap_m = 0.0f;               // the smallest gap: < ~1 cm is a self-contact
+  std::vector<int> elements;  // the elements encoded against, as BodyModel lists them
+  std::vector<float> weight, gap_m, effector_param, path_length_m;
+  std::vector<float> direction_x, direction_y, direction_z;  // world
+  // Set with EgocentricParams::local_parameters only.
+  std::vector<glm::vec3> surface_param, normal_local, direction_local;
+  float nearest_gap_m = 0.0f;  // the smallest gap: < ~1 cm is a self-contact
   int nearest_element = -1;
-  TriangleBatch::Hits triangle_hits;  // scratch of encode_effector
+
+  // Scratch of encode_effector: the nearest pairs, and which elements are encoded against.
+  TriangleBatch::Hits triangle_hits;
+  CapsuleBatch::Hits capsule_hits;
+  std::vector<float> included;
+
+  // Element e's coordinate, gathered from the columns.
+  ElementCoordinate at(int e) const;
 };
 
-// Reserves room for every element of the body, so that encode() never allocates.
+// Sizes the columns for every element of the body, so that encode() never allocates.
 void reserve_coordinates(const BodyModel& body, EgocentricCoordinates& out);
 
 // Encodes the effector's current goal (from `state`) against the body in the same pose.
+// Local parameters need a state with triangle frames (BodyState::Detail::kSurfaceAndFrames).
 void encode_effector(const BodyModel& body, const BodyState& state, Effector effector,
                      const EgocentricParams& params, EgocentricCoordinates& out);
 

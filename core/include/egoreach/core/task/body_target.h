@@ -26,7 +26,7 @@ struct Target {
   int capsule = -1;             // kCapsuleSurface: index into BodyModel::capsules
   float axial_fraction = 0.5f;  // kCapsuleSurface: 0 at the start joint, 1 at the end joint
   // kCapsuleSurface: the surface direction from the axis, in the capsule's frame
-  // (BodyState::capsule_frames: x the trunk's right, y the axis, z the limb's front; for a
+  // (BodyState::capsule_frame: x the trunk's right, y the axis, z the limb's front; for a
   // seated thigh, z is the top of the thigh).
   glm::vec3 direction_capsule{0.0f, 0.0f, 1.0f};
   glm::vec3 air_pos_world_m{0.0f};  // kAir

@@ -1,0 +1,92 @@
+#include "egoreach/core/body/capsule_batch.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "simd/segment_query.h"
+#include "simd/vector_clones.h"
+
+// As in triangle_batch.cpp: independent iterations (ivdep), selects on float comparisons
+// only, so that GCC vectorises the loop (see simd/vector_clones.h).
+namespace egoreach {
+
+void CapsuleBatch::resize(int count) {
+  for (std::vector<float>* column : {&start_x_, &start_y_, &start_z_, &axis_x_, &axis_y_, &axis_z_,
+                                     &inverse_length_sq_, &radius_m_})
+    column->assign(count, 0.0f);
+}
+
+void CapsuleBatch::Hits::resize(int count) {
+  for (std::vector<float>* column : {&x, &y, &z, &normal_x, &normal_y, &normal_z, &t, &s})
+    column->assign(count, 0.0f);
+}
+
+void CapsuleBatch::set(int i, glm::vec3 start, glm::vec3 end, float radius_m) {
+  const glm::vec3 axis = end - start;
+  const float length_sq = glm::dot(axis, axis);
+  start_x_[i] = start.x, start_y_[i] = start.y, start_z_[i] = start.z;
+  axis_x_[i] = axis.x, axis_y_[i] = axis.y, axis_z_[i] = axis.z;
+  inverse_length_sq_[i] = length_sq > 0.0f ? 1.0f / length_sq : 0.0f;
+  radius_m_[i] = radius_m;
+}
+
+template <bool kFromPairedPoint>
+EGOREACH_VECTOR_CLONES void CapsuleBatch::project(glm::vec3 point, const SegmentQuery& segment,
+                                                  Hits& hits) const {
+  const int n = size();
+  const float* __restrict sx = start_x_.data();
+  const float* __restrict sy = start_y_.data();
+  const float* __restrict sz = start_z_.data();
+  const float* __restrict ax = axis_x_.data();
+  const float* __restrict ay = axis_y_.data();
+  const float* __restrict az = axis_z_.data();
+  const float* __restrict inverse_length_sq = inverse_length_sq_.data();
+  const float* __restrict radius_m = radius_m_.data();
+  float* __restrict out_x = hits.x.data();
+  float* __restrict out_y = hits.y.data();
+  float* __restrict out_z = hits.z.data();
+  float* __restrict out_nx = hits.normal_x.data();
+  float* __restrict out_ny = hits.normal_y.data();
+  float* __restrict out_nz = hits.normal_z.data();
+  float* __restrict out_t = hits.t.data();
+  float* __restrict out_s = hits.s.data();  // read first when kFromPairedPoint
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) {
+    const glm::vec3 query = kFromPairedPoint ? segment.point_at(out_s[i]) : point;
+    const float px = query.x - sx[i], py = query.y - sy[i], pz = query.z - sz[i];
+    const float t = std::min(
+        std::max((px * ax[i] + py * ay[i] + pz * az[i]) * inverse_length_sq[i], 0.0f), 1.0f);
+    const float rx = px - t * ax[i], ry = py - t * ay[i], rz = pz - t * az[i];
+    const float radial = std::sqrt(rx * rx + ry * ry + rz * rz);
+    // The fallback on the axis: axis x (the x or the y axis, whichever is less aligned).
+    const float axis_length = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
+    const float along_x = std::abs(ax[i]) < 0.6f * axis_length ? 1.0f : 0.0f;
+    const float fx = -az[i] * (1.0f - along_x), fy = az[i] * along_x,
+                fz = ax[i] * (1.0f - along_x) - ay[i] * along_x;
+    const float fallback_length = std::sqrt(fx * fx + fy * fy + fz * fz);
+    const float inverse_radial = 1.0f / radial, inverse_fallback = 1.0f / fallback_length;
+    const float on_axis_x = fallback_length > 0.0f ? fx * inverse_fallback : 0.0f;
+    const float on_axis_y = fallback_length > 0.0f ? fy * inverse_fallback : 0.0f;
+    const float on_axis_z = fallback_length > 0.0f ? fz * inverse_fallback : 1.0f;
+    const float nx = radial > 1e-7f ? rx * inverse_radial : on_axis_x;
+    const float ny = radial > 1e-7f ? ry * inverse_radial : on_axis_y;
+    const float nz = radial > 1e-7f ? rz * inverse_radial : on_axis_z;
+    out_nx[i] = nx, out_ny[i] = ny, out_nz[i] = nz;
+    out_t[i] = t;
+    const glm::vec3 hit(sx[i] + t * ax[i] + radius_m[i] * nx, sy[i] + t * ay[i] + radius_m[i] * ny,
+                        sz[i] + t * az[i] + radius_m[i] * nz);
+    out_x[i] = hit.x, out_y[i] = hit.y, out_z[i] = hit.z;
+    out_s[i] = segment.parameter_of(hit);
+  }
+}
+
+void CapsuleBatch::closest_to_segment(glm::vec3 start, glm::vec3 segment, glm::vec3 first,
+                                      Hits& hits) const {
+  const SegmentQuery query(start, segment);
+  project<false>(first, query, hits);
+  project<true>(first, query, hits);
+}
+
+}  // namespace egoreach
