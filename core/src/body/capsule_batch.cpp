@@ -13,8 +13,9 @@
 namespace egoreach {
 
 void CapsuleBatch::resize(int count) {
-  for (std::vector<float>* column : {&start_x_, &start_y_, &start_z_, &axis_x_, &axis_y_, &axis_z_,
-                                     &inverse_length_sq_, &radius_m_})
+  for (std::vector<float>* column :
+       {&start_x_, &start_y_, &start_z_, &axis_x_, &axis_y_, &axis_z_, &inverse_length_sq_,
+        &radius_m_, &across_x_, &across_y_, &across_z_})
     column->assign(count, 0.0f);
 }
 
@@ -30,6 +31,15 @@ void CapsuleBatch::set(int i, glm::vec3 start, glm::vec3 end, float radius_m) {
   axis_x_[i] = axis.x, axis_y_[i] = axis.y, axis_z_[i] = axis.z;
   inverse_length_sq_[i] = length_sq > 0.0f ? 1.0f / length_sq : 0.0f;
   radius_m_[i] = radius_m;
+  // Across the axis: its cross product with the x axis, or with the y axis when it lies
+  // too close to x.
+  const bool near_x = std::abs(axis.x) >= 0.6f * std::sqrt(length_sq);
+  const glm::vec3 across =
+      glm::cross(axis, near_x ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f));
+  const float across_length = glm::length(across);
+  const glm::vec3 unit_across =
+      across_length > 0.0f ? across / across_length : glm::vec3(0.0f, 0.0f, 1.0f);
+  across_x_[i] = unit_across.x, across_y_[i] = unit_across.y, across_z_[i] = unit_across.z;
 }
 
 template <bool kFromPairedPoint>
@@ -44,6 +54,9 @@ EGOREACH_VECTOR_CLONES void CapsuleBatch::project(glm::vec3 point, const Segment
   const float* __restrict az = axis_z_.data();
   const float* __restrict inverse_length_sq = inverse_length_sq_.data();
   const float* __restrict radius_m = radius_m_.data();
+  const float* __restrict across_x = across_x_.data();
+  const float* __restrict across_y = across_y_.data();
+  const float* __restrict across_z = across_z_.data();
   float* __restrict out_x = hits.x.data();
   float* __restrict out_y = hits.y.data();
   float* __restrict out_z = hits.z.data();
@@ -60,19 +73,10 @@ EGOREACH_VECTOR_CLONES void CapsuleBatch::project(glm::vec3 point, const Segment
         std::max((px * ax[i] + py * ay[i] + pz * az[i]) * inverse_length_sq[i], 0.0f), 1.0f);
     const float rx = px - t * ax[i], ry = py - t * ay[i], rz = pz - t * az[i];
     const float radial = std::sqrt(rx * rx + ry * ry + rz * rz);
-    // The fallback on the axis: axis x (the x or the y axis, whichever is less aligned).
-    const float axis_length = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
-    const float along_x = std::abs(ax[i]) < 0.6f * axis_length ? 1.0f : 0.0f;
-    const float fx = -az[i] * (1.0f - along_x), fy = az[i] * along_x,
-                fz = ax[i] * (1.0f - along_x) - ay[i] * along_x;
-    const float fallback_length = std::sqrt(fx * fx + fy * fy + fz * fz);
-    const float inverse_radial = 1.0f / radial, inverse_fallback = 1.0f / fallback_length;
-    const float on_axis_x = fallback_length > 0.0f ? fx * inverse_fallback : 0.0f;
-    const float on_axis_y = fallback_length > 0.0f ? fy * inverse_fallback : 0.0f;
-    const float on_axis_z = fallback_length > 0.0f ? fz * inverse_fallback : 1.0f;
-    const float nx = radial > 1e-7f ? rx * inverse_radial : on_axis_x;
-    const float ny = radial > 1e-7f ? ry * inverse_radial : on_axis_y;
-    const float nz = radial > 1e-7f ? rz * inverse_radial : on_axis_z;
+    const float inverse_radial = 1.0f / radial;
+    const float nx = radial > 1e-7f ? rx * inverse_radial : across_x[i];  // on the axis
+    const float ny = radial > 1e-7f ? ry * inverse_radial : across_y[i];
+    const float nz = radial > 1e-7f ? rz * inverse_radial : across_z[i];
     out_nx[i] = nx, out_ny[i] = ny, out_nz[i] = nz;
     out_t[i] = t;
     const glm::vec3 hit(sx[i] + t * ax[i] + radius_m[i] * nx, sy[i] + t * ay[i] + radius_m[i] * ny,

@@ -166,8 +166,9 @@ void TestBodyModel::effectors_skip_their_own_limb() {
 }
 
 void TestBodyModel::surface_state_matches_the_full_state() {
-  // The per-frame pipeline's lean state (no triangle frames) has the same surface as the
-  // full one, and capsule frames are right-handed orthonormal frames along the axis.
+  // The per-frame pipeline's lean state (no stored frames) has the same surface as the
+  // full one and computes the same capsule frames on demand; capsule frames are
+  // right-handed orthonormal frames along the axis.
   EGOREACH_REQUIRE_MOCAP();
   const BvhMotion motion = load_motion("source_animation-boca.bvh");
   const BodyModel body = load_calibrated_body(motion, "source_surface.csv");
@@ -191,6 +192,7 @@ void TestBodyModel::surface_state_matches_the_full_state() {
   }
   for (int c = 0; c < static_cast<int>(body.capsules.size()); ++c) {
     const glm::mat3 frame = lean.capsule_frame(c);
+    QCOMPARE(frame, full.capsule_frame(c));
     const glm::vec3 axis =
         glm::normalize(lean.capsule_end_world_m[c] - lean.capsule_start_world_m[c]);
     QVERIFY(glm::distance(frame[1], axis) < 1e-5f);

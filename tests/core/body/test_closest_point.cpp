@@ -140,7 +140,7 @@ void TestClosestPoint::segment_pairs_follow_the_alternating_projections() {
   // Ericson's test; and the pair is never nearer than the true nearest pair (a dense
   // sampling of the segment) nor farther than the first round's.
   std::mt19937 rng(23);
-  constexpr int n = 29;  // not a multiple of the vector width: the loop's tail counts too
+  constexpr int n = 29;  // not a multiple of 8: the padding triangles must not disturb the rest
   std::vector<std::array<glm::vec3, 3>> triangles(n);
   TriangleBatch batch;
   batch.resize(n);
