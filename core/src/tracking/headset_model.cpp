@@ -202,6 +202,13 @@ Result<HeadsetModel> make_headset_model(const Skeleton& skeleton, const Pose& re
   return model;
 }
 
+glm::vec3 wrist_in_grip_m(const HeadsetGeometry& geometry, int side) {
+  // The grip is at distal * a + palmar * n from the wrist, with +Y = -a and +X = n on the
+  // left, -n on the right (grip_rotation).
+  const float palm_side = side == kLeft ? -1.0f : 1.0f;
+  return {palm_side * geometry.grip_palmar_m, geometry.grip_distal_m, 0.0f};
+}
+
 DevicePose mounted_pose(const DeviceMount& mount, std::span<const RigidTransform> global) {
   if (mount.joint == kNoJoint)
     return {};

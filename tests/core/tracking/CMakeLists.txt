@@ -1,3 +1,7 @@
 # Tests of core/tracking (label core).
 egoreach_add_test(test_headset_model SOURCES test_headset_model.cpp LIBRARIES egoreach::core
   LABEL core)
+egoreach_add_test(test_elbow_swivel SOURCES test_elbow_swivel.cpp LIBRARIES egoreach::core
+  LABEL core)
+egoreach_add_test(test_upper_body_solver SOURCES test_upper_body_solver.cpp
+  LIBRARIES egoreach::core LABEL core)

@@ -80,6 +80,11 @@ struct HeadsetModel {
 Result<HeadsetModel> make_headset_model(const Skeleton& skeleton, const Pose& reference_pose,
                                         const HeadsetOptions& options = {});
 
+// The wrist joint's position in the grip's frame that HeadsetGeometry implies: proximal
+// (+Y) by grip_distal_m and behind the palm by grip_palmar_m (-X on the left, +X on the
+// right). The same for every rig.
+glm::vec3 wrist_in_grip_m(const HeadsetGeometry& geometry, int side);
+
 // The device's world pose on a body posed as `global`.
 DevicePose mounted_pose(const DeviceMount& mount, std::span<const RigidTransform> global);
 
