@@ -21,6 +21,7 @@ add_library(egoreach_cli_commands STATIC
   cli/commands/motion_options.cpp
   cli/commands/distort_command.cpp
   cli/commands/encode_command.cpp
+  cli/commands/track_command.cpp
   cli/commands/database_option.cpp
   cli/commands/db_command.cpp
   cli/commands/patients_command.cpp

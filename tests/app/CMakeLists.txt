@@ -28,3 +28,5 @@ egoreach_add_test(test_cli_inputs SOURCES test_cli_inputs.cpp LIBRARIES egoreach
 add_dependencies(test_cli_inputs egoreach-cli egoreach-play)
 egoreach_add_test(test_cli_outputs SOURCES test_cli_outputs.cpp LIBRARIES egoreach::db LABEL app)
 add_dependencies(test_cli_outputs egoreach-cli)
+egoreach_add_test(test_cli_track SOURCES test_cli_track.cpp LIBRARIES egoreach::core LABEL app)
+add_dependencies(test_cli_track egoreach-cli)

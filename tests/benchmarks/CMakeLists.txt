@@ -11,4 +11,5 @@ function(egoreach_add_benchmark name)
 endfunction()
 
 egoreach_add_benchmark(bench_motion_pipeline core/bench_motion_pipeline.cpp)
+egoreach_add_benchmark(bench_upper_body_solver core/bench_upper_body_solver.cpp)
 add_subdirectory(db)

@@ -10,6 +10,7 @@ namespace egoreach::cli {
 int run_distort_command(const std::vector<std::string>& args);
 int run_retarget_command(const std::vector<std::string>& args);
 int run_encode_command(const std::vector<std::string>& args);
+int run_track_command(const std::vector<std::string>& args);
 int run_db_command(const std::vector<std::string>& args);
 int run_patients_command(const std::vector<std::string>& args);
 int run_export_command(const std::vector<std::string>& args);

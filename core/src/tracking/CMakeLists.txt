@@ -2,6 +2,9 @@
 target_sources(egoreach_core PRIVATE
   body_axes.cpp
   elbow_swivel.cpp
+  headset_calibration.cpp
   headset_model.cpp
+  headset_replay.cpp
+  tracking_accuracy.cpp
   upper_body_solver.cpp
 )

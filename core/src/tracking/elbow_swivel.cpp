@@ -59,22 +59,32 @@ Circle elbow_circle(const SwivelInput& in) {
   return circle;
 }
 
-float cost_on(const SwivelInput& in, const SwivelParams& p, const Circle& circle,
+// The parameters' scales, computed once per choice rather than per direction.
+struct Scales {
+  float deviation, flexion, bend, medial_limit, up_limit, up_span;
+  explicit Scales(const SwivelParams& p)
+      : deviation(1.0f / std::sin(p.sigma_deviation_rad)),
+        flexion(1.0f / std::sin(p.sigma_flexion_rad)),
+        bend(1.0f / (1.0f - std::cos(p.sigma_bend_rad))),
+        medial_limit(std::sin(p.medial_limit_rad)),
+        up_limit(std::sin(p.up_limit_rad)),
+        up_span(1.0f / (1.0f - up_limit)) {}
+};
+
+float cost_on(const SwivelInput& in, const SwivelParams& p, const Scales& k, const Circle& circle,
               glm::vec3 direction) {
   const glm::vec3 elbow_m = circle.centre_m + circle.radius_m * direction;
   const glm::vec3 forearm = circle.wrist_m - elbow_m;
   const float forearm_length = glm::length(forearm);
   const glm::vec3 along = forearm_length > 0.0f ? forearm / forearm_length : circle.axis;
-  const float deviation = glm::dot(along, in.hand_radial) / std::sin(p.sigma_deviation_rad);
-  const float flexion = glm::dot(along, in.hand_palmar) / std::sin(p.sigma_flexion_rad);
-  const float bend = (1.0f - glm::dot(along, in.hand_distal)) / (1.0f - std::cos(p.sigma_bend_rad));
+  const float deviation = glm::dot(along, in.hand_radial) * k.deviation;
+  const float flexion = glm::dot(along, in.hand_palmar) * k.flexion;
+  const float bend = (1.0f - glm::dot(along, in.hand_distal)) * k.bend;
   float cost = deviation * deviation + flexion * flexion + bend * bend;
 
-  const float medial =
-      std::max(0.0f, glm::dot(direction, in.medial) - std::sin(p.medial_limit_rad));
+  const float medial = std::max(0.0f, glm::dot(direction, in.medial) - k.medial_limit);
   cost += p.medial_weight * medial * medial;
-  const float up_limit = std::sin(p.up_limit_rad);
-  const float up = std::max(0.0f, -glm::dot(direction, in.down) - up_limit) / (1.0f - up_limit);
+  const float up = std::max(0.0f, -glm::dot(direction, in.down) - k.up_limit) * k.up_span;
   cost += p.up_weight * up * up;
   cost += p.gravity_weight * (1.0f - glm::dot(direction, in.down));
   if (glm::dot(in.previous_direction, in.previous_direction) > 0.5f)
@@ -89,13 +99,14 @@ glm::vec3 direction_at(const Circle& circle, float angle_rad) {
 }  // namespace
 
 float elbow_swivel_cost(const SwivelInput& input, const SwivelParams& params, glm::vec3 direction) {
-  return cost_on(input, params, elbow_circle(input), direction);
+  return cost_on(input, params, Scales(params), elbow_circle(input), direction);
 }
 
 SwivelChoice choose_elbow_swivel(const SwivelInput& input, const SwivelParams& params) {
   const Circle circle = elbow_circle(input);
+  const Scales scales(params);
   const auto cost_at = [&](float angle) {
-    return cost_on(input, params, circle, direction_at(circle, angle));
+    return cost_on(input, params, scales, circle, direction_at(circle, angle));
   };
   constexpr float kStep = kTwoPi / kGridSteps;
   float best_angle = 0.0f;

@@ -3,31 +3,16 @@
 #include <QtTest>
 
 #include <algorithm>
-#include <atomic>
-#include <new>
 
 #include <glm/geometric.hpp>
 
+#include "../support/allocation_counter.h"
+#include "../support/face_touches.h"
 #include "../support/mocap_fixtures.h"
 #include "egoreach/core/pipeline/motion_pipeline.h"
 
 using namespace egoreach;
 using namespace egoreach::test;
-
-// Counts heap allocations, to check the steady state allocates nothing.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1))
-    return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 class TestMotionPipeline : public QObject {
   Q_OBJECT
@@ -52,14 +37,6 @@ std::vector<RigidTransform> fk(const Skeleton& skeleton, const Pose& pose) {
   std::vector<RigidTransform> global(skeleton.joint_count());
   compute_global_transforms(skeleton, pose, global);
   return global;
-}
-
-float nearest_gap(const BodyModel& body, std::span<const RigidTransform> global, Effector e) {
-  BodyState state(body);
-  state.update(body, global);
-  EgocentricCoordinates c;
-  encode_effector(body, state, e, {}, c);
-  return c.nearest_gap_m;
 }
 
 }  // namespace
@@ -113,46 +90,20 @@ void TestMotionPipeline::bone_lengths_never_change() {
 
 void TestMotionPipeline::contacts_stay_contacts_under_gain() {
   EGOREACH_REQUIRE_MOCAP();
-  // In this recording the signer's hand hovers in front of the mouth (closest gap ~4 cm
-  // between the hand's capsule and the face mesh), so true touches are made from its real
-  // frames: the limb IK brings the wrist onto the face along the hand's gap direction.
-  // At every gain from -9 to +9 dB the displayed hand (its palm centre, after the limb IK)
-  // stays on the spot: it moves by less than 0.1 mm.
+  // True touches are made from the recording's real frames (face_touches.h). At every gain
+  // from -9 to +9 dB the displayed hand (its palm centre, after the limb IK) stays on the
+  // spot: it moves by less than 0.1 mm.
   const Effector hand = Effector::kRightHand;
-  const EffectorShape& shape = body_->effector(hand);
   Pose tracked = motion_->pose_at(0);
   int contacts = 0;
   float worst_m = 0.0f;
   for (int f = 0; f < motion_->frame_count; f += 3) {
     motion_->pose_at(f, tracked);
-    auto global = fk(motion_->skeleton, tracked);
-    BodyState state(*body_);
-    state.update(*body_, global);
-    EgocentricCoordinates c;
-    encode_effector(*body_, state, hand, {}, c);
-    if (c.nearest_gap_m > 0.06f || !body_->is_triangle(c.nearest_element) ||
-        body_->element_role(c.nearest_element) != HumanoidJoint::kHead) {
+    if (!touch_the_face(motion_->skeleton, *body_, hand, tracked))
       continue;
-    }
-    const ElementCoordinate nearest = c.at(c.nearest_element);
-    const glm::vec3 direction = state.triangle_frames[nearest.element] * nearest.direction_local;
-    LimbIkSolver solver;
-    const LimbLengths lengths =
-        measure_limb(global, {shape.limb_root, shape.limb_mid, shape.joint});
-    LimbIkGoal goal{global[shape.limb_root].translation_m, lengths.upper_m, lengths.lower_m,
-                    global[shape.joint].translation_m - direction * nearest.gap_m,
-                    global[shape.limb_mid].translation_m};
-    const LimbIkSolution solution = solver.solve(goal);
-    if (!solution.reached)
-      continue;
-    apply_limb_solution(motion_->skeleton, {shape.limb_root, shape.limb_mid, shape.joint}, solution,
-                        global[shape.joint].rotation, tracked, global);
-    global = fk(motion_->skeleton, tracked);
-    const float touching_gap = nearest_gap(*body_, global, hand);
-    if (std::abs(touching_gap) > 1e-4f)
-      continue;  // the IK could not make this one a touch
     ++contacts;
-    state.update(*body_, global);
+    BodyState state(*body_);
+    state.update(*body_, fk(motion_->skeleton, tracked));
     const glm::vec3 real_palm = state.effector_goal_world_m(*body_, hand);
     for (const double gain_db : {-9.0, -6.0, -3.0, 3.0, 6.0, 9.0}) {
       PipelineSettings settings;
@@ -213,12 +164,12 @@ void TestMotionPipeline::steady_state_allocates_nothing() {
   MotionPipeline pipeline(motion_->skeleton, *body_, settings);
   Pose tracked = motion_->pose_at(0), avatar = tracked;
   pipeline.run(tracked, 0.0, avatar);
-  const long before = g_allocations.load();
+  const long before = allocation_count();
   for (int f = 1; f < motion_->frame_count; ++f) {
     motion_->pose_at(f, tracked);
     pipeline.run(tracked, f * motion_->frame_time_s, avatar, f % 100 < 90);
   }
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(allocation_count() - before, 0L);
 }
 
 void TestMotionPipeline::tracking_loss_fades_the_distortion_out() {

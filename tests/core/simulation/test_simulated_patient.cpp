@@ -4,13 +4,11 @@
 // API allocating nothing, and BVH replay on the real motion capture.
 #include <QtTest>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include <glm/geometric.hpp>
 
+#include "../support/allocation_counter.h"
 #include "../support/mocap_fixtures.h"
 #include "egoreach/core/body/body_builder.h"
 #include "egoreach/core/metrics/reach_metrics.h"
@@ -18,24 +16,6 @@
 #include "egoreach/core/simulation/simulated_patient.h"
 #include "egoreach/core/task/body_target.h"
 #include "egoreach/core/task/self_contact.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts every allocation of the process, to check that the per-frame API makes none.
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size))
-    return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 using namespace egoreach;
 
@@ -276,10 +256,10 @@ void TestSimulatedPatient::pose_at_allocates_nothing() {
   const glm::vec3 target = Frame(s, s.pose).joint(s, "RightUpperArm") + glm::vec3(0.0f, 0.0f, 0.7f);
   QVERIFY(patient.reach_to(target, 0.0).ok());
   patient.pose_at(0.0, pose);
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (int i = 0; i < 300; ++i)
     patient.pose_at(i / 90.0, pose);
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(test::allocation_count() - before, 0L);
 }
 
 void TestSimulatedPatient::replays_a_bvh_recording() {

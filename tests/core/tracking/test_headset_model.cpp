@@ -15,6 +15,7 @@
 #include "../support/mocap_fixtures.h"
 #include "egoreach/core/simulation/default_humanoid.h"
 #include "egoreach/core/tracking/headset_model.h"
+#include "test_rigs.h"
 
 using namespace egoreach;
 using namespace egoreach::tracking;
@@ -356,19 +357,7 @@ void TestHeadsetModel::refuses_rigs_and_poses_without_directions() {
   QVERIFY2(no_radial.error().find("right forearm") != std::string::npos, no_radial.error().c_str());
 
   // A chest tracker on a rig with no chest joint.
-  Skeleton chestless;
-  const JointIndex root = chestless.add_joint("Hips", kNoJoint, {0, 1, 0});
-  chestless.add_joint("Head", root, {0, 0.7f, 0});
-  for (const float side : {1.0f, -1.0f}) {
-    const std::string prefix = side > 0 ? "Left" : "Right";
-    const JointIndex upper =
-        chestless.add_joint(prefix + "UpperArm", root, {side * 0.2f, 0.45f, 0});
-    const JointIndex lower = chestless.add_joint(prefix + "LowerArm", upper, {0, -0.3f, 0});
-    chestless.add_joint(prefix + "Hand", lower, {0, -0.25f, 0});
-    const JointIndex thigh = chestless.add_joint(prefix + "UpperLeg", root, {side * 0.1f, 0, 0});
-    const JointIndex shin = chestless.add_joint(prefix + "LowerLeg", thigh, {0, -0.45f, 0});
-    chestless.add_joint(prefix + "Foot", shin, {0, -0.45f, 0});
-  }
+  const Skeleton chestless = test::chestless_rig();
   HeadsetOptions chest;
   chest.trackers[static_cast<int>(TrackerRole::kChest)] = true;
   QVERIFY(make_headset_model(chestless, make_rest_pose(chestless)));

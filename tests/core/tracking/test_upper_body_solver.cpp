@@ -7,35 +7,16 @@
 #include <QtTest>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "../support/allocation_counter.h"
 #include "egoreach/core/simulation/default_humanoid.h"
 #include "egoreach/core/tracking/upper_body_solver.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts every allocation of the process, to check that solving allocates nothing.
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size))
-    return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "test_rigs.h"
 
 using namespace egoreach;
 using namespace egoreach::tracking;
@@ -350,26 +331,14 @@ void TestUpperBodySolver::solving_allocates_nothing() {
   frames[20].head.valid = false;
   Pose out = p.seated;
   solver.solve(frames[0], out);
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (const TrackedDevices& devices : frames)
     solver.solve(devices, out);
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(test::allocation_count() - before, 0L);
 }
 
 void TestUpperBodySolver::refuses_rigs_without_a_chest() {
-  Skeleton chestless;
-  const JointIndex root = chestless.add_joint("Hips", kNoJoint, {0, 1, 0});
-  chestless.add_joint("Head", root, {0, 0.7f, 0});
-  for (const float side : {1.0f, -1.0f}) {
-    const std::string prefix = side > 0 ? "Left" : "Right";
-    const JointIndex upper =
-        chestless.add_joint(prefix + "UpperArm", root, {side * 0.2f, 0.45f, 0});
-    const JointIndex lower = chestless.add_joint(prefix + "LowerArm", upper, {0, -0.3f, 0});
-    chestless.add_joint(prefix + "Hand", lower, {0, -0.25f, 0});
-    const JointIndex thigh = chestless.add_joint(prefix + "UpperLeg", root, {side * 0.1f, 0, 0});
-    const JointIndex shin = chestless.add_joint(prefix + "LowerLeg", thigh, {0, -0.45f, 0});
-    chestless.add_joint(prefix + "Foot", shin, {0, -0.45f, 0});
-  }
+  const Skeleton chestless = test::chestless_rig();
   const Pose rest = make_rest_pose(chestless);
   auto mounts = make_headset_model(chestless, rest);
   QVERIFY(mounts);
