@@ -13,6 +13,7 @@ add_library(egoreach_db STATIC
   src/audit_log.cpp
   src/calibrations.cpp
   src/csv_export.cpp
+  src/damage_record.cpp
   src/database.cpp
   src/database_file_probe.cpp
   src/database_location.cpp
@@ -29,12 +30,15 @@ add_library(egoreach_db STATIC
   src/programs.cpp
   src/questionnaires.cpp
   src/recording_writer.cpp
+  src/row_checksums.cpp
   src/schema.cpp
   src/session_lease.cpp
   src/sessions.cpp
   src/sql.cpp
+  src/sqlite_private_view.cpp
   src/staircase_runs.cpp
   src/trials.cpp
+  src/wal_file.cpp
 )
 add_library(egoreach::db ALIAS egoreach_db)
 

@@ -2,6 +2,7 @@
 
 #include "egoreach/db/audit_log.h"
 #include "sql.h"
+#include "stored_checksums.h"
 
 namespace egoreach::db {
 
@@ -29,12 +30,16 @@ Status validate_account(const NewAccount& a) {
   return {};
 }
 
-Account read_account(const QSqlQuery& r) {
+// A role the schema's CHECK never lets in can only come from a damaged file.
+Result<Account> read_account(const Database& db, const QSqlQuery& r) {
   Account a;
   a.id = r.value(0).toLongLong();
   a.username = detail::str(r.value(1).toString());
   a.display_name = detail::str(r.value(2).toString());
-  a.role = parse_role(detail::str(r.value(3).toString())).value();
+  auto role = parse_role(detail::str(r.value(3).toString()));
+  if (!role)
+    return detail::damaged_row(db, {"users", a.id, std::nullopt, std::nullopt, role.error()});
+  a.role = role.value();
   a.patient_id = detail::opt_int(r.value(4));
   a.failed_logins = r.value(5).toInt();
   a.locked_until_ms = r.value(6).toLongLong();
@@ -97,8 +102,14 @@ Result<std::vector<Account>> AccountRepository::list(const Principal& who) const
   if (!q)
     return make_error(q.error());
   std::vector<Account> out;
-  while (q.value().next())
-    out.push_back(read_account(q.value()));
+  while (q.value().next()) {
+    auto account = read_account(db_, q.value());
+    if (!account)
+      return make_error(account.error());
+    out.push_back(std::move(account).value());
+  }
+  if (Status read = detail::rows_read(db_, q.value(), "table users: list"); !read)
+    return make_error(read.error());
   return out;
 }
 
@@ -174,7 +185,10 @@ Result<Principal> AccountRepository::authenticate(const std::string& username,
     // The same message as a wrong password, so usernames cannot be probed.
     return make_error(where + ": wrong username or password");
   }
-  const Account account = read_account(q.value());
+  auto read = read_account(db_, q.value());
+  if (!read)
+    return make_error(read.error());
+  const Account account = std::move(read).value();
   const std::string stored = detail::str(q.value().value(8).toString());
   q.value().finish();
   if (!account.active)

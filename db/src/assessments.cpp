@@ -85,6 +85,8 @@ Result<std::vector<Assessment>> AssessmentRepository::list_for_patient(
     a.assessed_at_ms = r.value(5).toLongLong();
     out.push_back(std::move(a));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table clinical_assessments: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

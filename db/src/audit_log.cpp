@@ -54,6 +54,8 @@ Result<std::vector<AuditEntry>> AuditLog::list(const Principal& who,
     e.details = detail::str(r.value(8).toString());
     out.push_back(std::move(e));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table audit_log: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

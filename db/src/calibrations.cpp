@@ -96,6 +96,8 @@ Result<std::vector<Calibration>> CalibrationRepository::list_for_patient(
   std::vector<Calibration> out;
   while (q.value().next())
     out.push_back(read_calibration(q.value()));
+  if (Status read = detail::rows_read(db_, q.value(), "table calibrations: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

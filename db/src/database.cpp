@@ -11,11 +11,15 @@
 #include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <QUrl>
 
+#include "damage_record.h"
 #include "database_file_probe.h"
 #include "egoreach/db/schema.h"
 #include "egoreach/db/sessions.h"
 #include "sql.h"
+#include "sqlite_private_view.h"
+#include "wal_file.h"
 
 namespace egoreach::db {
 
@@ -56,6 +60,69 @@ Status check_writable(const std::string& path) {
   return {};
 }
 
+// An SQLite URI for `path` with the given query ("mode=ro&immutable=1").
+QString sqlite_uri(const std::string& path, const std::string& query) {
+  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  return QUrl::fromLocalFile(detail::qs(absolute)).toString(QUrl::FullyEncoded) +
+         QStringLiteral("?") + detail::qs(query);
+}
+
+QString connection_target(const std::string& path, ReadMode mode) {
+  switch (mode) {
+    case ReadMode::kShared:
+      return sqlite_uri(path, "mode=ro");
+    case ReadMode::kImmutable:
+      return sqlite_uri(path, "mode=ro&immutable=1");
+    case ReadMode::kPrivateView:
+      return sqlite_uri(path, std::string("mode=ro&vfs=") + detail::private_view_vfs());
+    case ReadMode::kReadWrite:
+    case ReadMode::kServer:
+      break;
+  }
+  return detail::qs(path);
+}
+
+// Whether the log next to a database no connection uses is that database's: replayed in a
+// private view (nothing written), the result must be a sound EgoReach database. A log
+// from another database, or one replayed over another version of this one, gives pages
+// that do not fit together.
+Status check_orphan_log(const std::string& path) {
+  static std::atomic<int> counter{0};
+  const QString name = QStringLiteral("egoreach-log-check-%1").arg(counter.fetch_add(1));
+  std::vector<std::string> problems;
+  {
+    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
+    c.setDatabaseName(connection_target(path, ReadMode::kPrivateView));
+    if (!c.open()) {
+      problems.push_back(detail::str(c.lastError().text()));
+    } else {
+      QSqlQuery q(c);
+      if (!q.exec(QStringLiteral("PRAGMA integrity_check(20)")))
+        problems.push_back(detail::str(q.lastError().text()));
+      while (q.isActive() && q.next()) {
+        // The first row is a heading when the check lists findings.
+        for (const QString& line : q.value(0).toString().split(QLatin1Char('\n'))) {
+          if (line != QStringLiteral("ok") && !line.startsWith(QStringLiteral("***")))
+            problems.push_back(detail::str(line));
+        }
+      }
+      if (q.lastError().isValid())
+        problems.push_back(detail::str(q.lastError().text()));
+    }
+    c.close();
+  }
+  QSqlDatabase::removeDatabase(name);
+  if (problems.empty())
+    return {};
+  return make_error(path + "-wal: refusing the write-ahead log next to " + path +
+                    ": it does not belong to this database (or is damaged): read with it, the "
+                    "database is malformed (" +
+                    problems.front() + (problems.size() > 1 ? ", ..." : "") +
+                    "); nothing was changed: move the -wal file away if it is not this "
+                    "database's");
+}
+
 }  // namespace
 
 Database::Database(DatabaseLocation location, std::string connection_name, bool read_only)
@@ -69,7 +136,13 @@ Database::Database(Database&& other) noexcept
       dialect_(other.dialect_),
       connection_name_(std::move(other.connection_name_)),
       read_only_(other.read_only_),
-      recovered_sessions_(std::move(other.recovered_sessions_)) {
+      read_mode_(other.read_mode_),
+      records_damage_(other.records_damage_),
+      file_stamp_(other.file_stamp_),
+      wal_stamp_(other.wal_stamp_),
+      recovered_sessions_(std::move(other.recovered_sessions_)),
+      damage_record_(std::move(other.damage_record_)),
+      damage_(std::move(other.damage_)) {
   other.connection_name_.clear();
 }
 
@@ -80,7 +153,13 @@ Database& Database::operator=(Database&& other) noexcept {
     dialect_ = other.dialect_;
     connection_name_ = std::move(other.connection_name_);
     read_only_ = other.read_only_;
+    read_mode_ = other.read_mode_;
+    records_damage_ = other.records_damage_;
+    file_stamp_ = other.file_stamp_;
+    wal_stamp_ = other.wal_stamp_;
     recovered_sessions_ = std::move(other.recovered_sessions_);
+    damage_record_ = std::move(other.damage_record_);
+    damage_ = std::move(other.damage_);
     other.connection_name_.clear();
   }
   return *this;
@@ -106,8 +185,15 @@ QSqlDatabase Database::connection() const {
 }
 
 Result<int> Database::schema_version() const {
-  auto q =
-      detail::run(*this, dialect_.read_version(), {}, location_.describe() + ": schema version");
+  const std::string where = location_.describe() + ": schema version";
+  if (const std::string exists = dialect_.version_store_exists(); !exists.empty()) {
+    auto q = detail::run(*this, exists, {}, where);
+    if (!q)
+      return make_error(q.error());
+    if (!q.value().next() || q.value().value(0).toLongLong() == 0)
+      return 0;  // no version store: nothing was ever migrated
+  }
+  auto q = detail::run(*this, dialect_.read_version(), {}, where);
   if (!q)
     return make_error(q.error());
   if (!q.value().next())
@@ -115,36 +201,107 @@ Result<int> Database::schema_version() const {
   return q.value().value(0).toInt();
 }
 
+Database::FileStamp Database::stamp(const std::string& path) {
+  FileStamp s;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return s;
+  s.exists = true;
+  s.inode = static_cast<std::uint64_t>(st.st_ino);
+  s.size = static_cast<std::uint64_t>(st.st_size);
+  s.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+  return s;
+}
+
+Status Database::check_unchanged() const {
+  if (read_mode_ != ReadMode::kImmutable && read_mode_ != ReadMode::kPrivateView)
+    return {};
+  const std::string& path = location_.sqlite_path;
+  const FileStamp file = stamp(path);
+  const FileStamp wal = stamp(path + "-wal");
+  const bool same_file = file.exists && file.inode == file_stamp_.inode &&
+                         file.size == file_stamp_.size && file.mtime_ns == file_stamp_.mtime_ns;
+  // Without a log, a -wal that appears is a writer starting: its commits stay in its log
+  // and leave the file read here as it was, so only a log that was read must not move.
+  const bool same_wal = read_mode_ == ReadMode::kImmutable ||
+                        (wal.exists && wal.inode == wal_stamp_.inode &&
+                         wal.size == wal_stamp_.size && wal.mtime_ns == wal_stamp_.mtime_ns);
+  if (same_file && same_wal)
+    return {};
+  return make_error(path +
+                    ": another process changed the database while it was being read; "
+                    "run the command again");
+}
+
+void Database::note_damage(const std::string& finding, bool record) const {
+  if (damage_.empty())
+    damage_ = finding;
+  if (record && records_damage_) {
+    (void)detail::append_damage_record(location_.sqlite_path, {finding});
+  }
+}
+
 Result<Database> Database::open(const DatabaseLocation& location, const OpenOptions& options) {
   const std::string where = location.describe();
   const int target = options.target_version < 0 ? latest_schema_version() : options.target_version;
   Database db(location, next_connection_name(), options.read_only);
   const QString name = detail::qs(db.connection_name_);
+  bool may_initialise = false;
 
   if (location.backend == Backend::kSqlite) {
     const std::string& path = location.sqlite_path;
     if (path.empty())
       return make_error("no database path given");
     struct stat st {};
-    const bool exists = ::stat(path.c_str(), &st) == 0;
-    if (!exists) {
-      if (!options.create_if_missing || options.read_only) {
+    if (::stat(path.c_str(), &st) != 0) {
+      if (!options.create_if_missing || options.read_only)
         return make_error("no database at " + path);
-      }
       if (Status s = create_owner_only_file(path); !s)
         return make_error(s.error());
+      may_initialise = true;
     } else {
-      if (Status s = detail::probe_sqlite_file(path); !s)
-        return make_error(s.error());
-      if (!options.read_only) {
-        if (Status s = check_writable(path); !s)
-          return make_error(s.error());
+      auto header = detail::probe_sqlite_file(path);
+      if (!header)
+        return make_error(header.error());
+      if (header.value().empty) {
+        if (!options.create_if_missing || options.read_only) {
+          return make_error(path + ": an empty file (0 bytes), not an EgoReach database");
+        }
+        may_initialise = true;
+      } else {
+        // The log first: a connection would replay it into the file it opens.
+        auto wal = detail::inspect_wal(path, header.value().page_size);
+        if (!wal)
+          return make_error(wal.error());
+        const bool in_use = detail::sqlite_file_in_use(path);
+        const bool replayable = wal.value().committed_frames > 0;
+        if (replayable && !in_use) {
+          if (Status s = check_orphan_log(path); !s)
+            return make_error(s.error());
+        }
+        if (options.read_only) {
+          db.read_mode_ = in_use       ? ReadMode::kShared
+                          : replayable ? ReadMode::kPrivateView
+                                       : ReadMode::kImmutable;
+          db.file_stamp_ = stamp(path);
+          db.wal_stamp_ = stamp(path + "-wal");
+        } else {
+          if (Status s = check_writable(path); !s)
+            return make_error(s.error());
+        }
+        db.damage_record_ = detail::read_damage_record(path);
+        if (db.damage_record_ && !options.read_only && options.refuse_if_damaged) {
+          return make_error(
+              path + ": recorded as damaged (" + detail::damage_record_path(path) +
+              "): refusing to write to it; restore it from a backup (the record lists what "
+              "was found)");
+        }
       }
     }
     QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-    c.setDatabaseName(detail::qs(path));
+    c.setDatabaseName(connection_target(path, db.read_mode_));
     if (options.read_only)
-      c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
+      c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
     if (!c.open())
       return make_error(where + ": cannot open: " + detail::str(c.lastError().text()));
     // Read the version before anything writes: a newer file is refused untouched.
@@ -155,15 +312,11 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
                           ": not a readable database: " + detail::str(probe.lastError().text()));
       }
     }
-    auto version = db.schema_version();
-    if (!version)
-      return make_error(version.error());
-    if (version.value() > latest_schema_version()) {
-      return make_error(where + ": written by a newer EgoReach (schema version " +
-                        std::to_string(version.value()) + ", this build knows up to " +
-                        std::to_string(latest_schema_version()) +
-                        "); refusing to open it so that nothing is lost");
-    }
+    if (Status s = check_egoreach_schema(db, may_initialise); !s)
+      return make_error(s.error());
+    // Only once the file is known to be an EgoReach database may damage be recorded
+    // beside it.
+    db.records_damage_ = options.record_damage;
     if (!options.read_only) {
       for (const std::string& sql : db.dialect_.connection_setup(options.busy_timeout_ms)) {
         QSqlQuery q(c);
@@ -180,6 +333,7 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
       q.exec(QStringLiteral("PRAGMA busy_timeout = ") + QString::number(options.busy_timeout_ms));
     }
   } else {
+    db.read_mode_ = ReadMode::kServer;
     auto info = parse_pg_conninfo(location.pg_conninfo);
     if (!info)
       return make_error(info.error());
@@ -193,9 +347,14 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
       return make_error(where + ": cannot connect: " + detail::str(c.lastError().text()));
     }
     if (options.read_only) {
-      QSqlQuery q(c);
-      q.exec(QStringLiteral("SET default_transaction_read_only = on"));
+      if (Status s = detail::run_plain(db, "SET default_transaction_read_only = on",
+                                       where + ": read-only");
+          !s) {
+        return make_error(s.error());
+      }
     }
+    if (Status s = check_egoreach_schema(db, options.create_if_missing && !options.read_only); !s)
+      return make_error(s.error());
   }
 
   if (!options.read_only && options.migrate) {

@@ -74,6 +74,29 @@ std::string Dialect::write_version(int version) const {
              : "UPDATE egoreach_schema_version SET version = " + std::to_string(version);
 }
 
+std::string Dialect::version_store_exists() const {
+  if (backend_ == Backend::kSqlite)
+    return {};
+  return "SELECT COUNT(*) FROM information_schema.tables WHERE table_schema = current_schema() "
+         "AND table_name = 'egoreach_schema_version'";
+}
+
+std::string Dialect::list_tables() const {
+  return backend_ == Backend::kSqlite
+             ? "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite\\_%' "
+               "ESCAPE '\\'"
+             : "SELECT table_name FROM information_schema.tables WHERE table_schema = "
+               "current_schema()";
+}
+
+std::string Dialect::read_application_id() const {
+  return backend_ == Backend::kSqlite ? "PRAGMA application_id" : "";
+}
+
+std::string Dialect::stamp_application_id(int id) const {
+  return backend_ == Backend::kSqlite ? "PRAGMA application_id = " + std::to_string(id) : "";
+}
+
 std::string Dialect::lock_for_migration() const {
   return backend_ == Backend::kSqlite ? "" : "LOCK TABLE egoreach_schema_version IN EXCLUSIVE MODE";
 }

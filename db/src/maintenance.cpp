@@ -1,19 +1,22 @@
 #include "egoreach/db/maintenance.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <thread>
 
 #include <fcntl.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <QSqlDriver>
 #include <QSqlQuery>
 #include <QSqlRecord>
 
-#include "egoreach/db/database.h"
+#include "damage_record.h"
 #include "egoreach/db/output_path.h"
 #include "egoreach/db/schema.h"
 #include "sql.h"
@@ -53,10 +56,12 @@ Status copy_pages(sqlite3* from, sqlite3* to, const std::string& what,
   return {};
 }
 
-Result<std::vector<std::string>> pragma_rows(const Database& db, const std::string& pragma) {
-  auto q = detail::run(db, pragma, {}, db.location().describe() + ": " + pragma);
+// The rows of a PRAGMA, or, when SQLite cannot even run it on a damaged file, the error as
+// the one finding.
+std::vector<std::string> pragma_findings(const Database& db, const std::string& pragma) {
+  auto q = detail::run(db, pragma, {}, pragma);
   if (!q)
-    return make_error(q.error());
+    return {q.error()};
   std::vector<std::string> rows;
   while (q.value().next()) {
     std::string row;
@@ -67,130 +72,340 @@ Result<std::vector<std::string>> pragma_rows(const Database& db, const std::stri
     }
     rows.push_back(row);
   }
+  if (Status s = detail::rows_read(db, q.value(), pragma); !s)
+    rows.push_back(s.error());
   return rows;
+}
+
+Status flush(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int err = errno;
+    if (fd >= 0)
+      ::close(fd);
+    return make_error(path + ": cannot flush: " + std::strerror(err));
+  }
+  ::close(fd);
+  return {};
+}
+
+// A database file and what SQLite and the session leases keep beside it.
+void remove_database_files(const std::string& path) {
+  for (const char* suffix : {"", "-wal", "-shm", "-journal", "-sessions.lock"})
+    ::unlink((path + suffix).c_str());
+}
+
+// Copies `from` into a new temporary file beside `dest` (0600) and flushes it.
+Result<std::string> copy_to_temporary(const Database& from, const std::string& dest,
+                                      const ProgressCallback& progress) {
+  sqlite3* source = raw_handle(from);
+  if (source == nullptr)
+    return make_error(from.location().describe() + ": no SQLite handle");
+  const std::string tmp = temporary_path_for(dest);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0)
+    return make_error("cannot write " + dest + ": " + std::strerror(errno));
+  ::close(fd);
+  sqlite3* to = nullptr;
+  Status copied;
+  if (sqlite3_open_v2(tmp.c_str(), &to, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    copied = make_error(to != nullptr ? sqlite3_errmsg(to) : "out of memory");
+  } else {
+    copied = copy_pages(source, to, "copy to " + dest, progress);
+  }
+  sqlite3_close(to);
+  if (copied)
+    copied = flush(tmp);
+  if (!copied) {
+    remove_database_files(tmp);
+    return make_error(copied.error());
+  }
+  return tmp;
+}
+
+// Moves a complete temporary file to `dest`: over an existing file when `replace`, else
+// only where there is none (link: never replaces).
+Status put_in_place(const std::string& tmp, const std::string& dest, bool replace) {
+  const int rc = replace ? ::rename(tmp.c_str(), dest.c_str()) : ::link(tmp.c_str(), dest.c_str());
+  if (rc != 0)
+    return make_error("cannot create " + dest + ": " + std::strerror(errno));
+  if (!replace)
+    ::unlink(tmp.c_str());
+  return {};
+}
+
+Result<DatabaseCounts> count_rows(const Database& db) {
+  auto q = detail::run(db,
+                       "SELECT (SELECT COUNT(*) FROM patients), (SELECT COUNT(*) FROM sessions), "
+                       "(SELECT COUNT(*) FROM trials)",
+                       {}, db.location().describe() + ": counting rows");
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next())
+    return make_error(db.location().describe() + ": counting rows: no result");
+  DatabaseCounts c;
+  c.patients = q.value().value(0).toLongLong();
+  c.sessions = q.value().value(1).toLongLong();
+  c.trials = q.value().value(2).toLongLong();
+  q.value().finish();
+  auto version = db.schema_version();
+  if (!version)
+    return make_error(version.error());
+  c.schema_version = version.value();
+  return c;
+}
+
+// "<dir>/<stem>.before-restore-<UTC>[-n]<extension>", a name not taken yet.
+std::string safety_copy_path(const std::string& target) {
+  namespace fs = std::filesystem;
+  const fs::path p(target);
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &tm);
+  for (int n = 1;; ++n) {
+    std::string name = p.stem().string() + ".before-restore-" + stamp;
+    if (n > 1)
+      name += "-" + std::to_string(n);
+    const fs::path candidate = p.parent_path() / (name + p.extension().string());
+    std::error_code ec;
+    if (!fs::exists(candidate, ec) && !fs::exists(candidate.string() + "-wal", ec))
+      return candidate.string();
+  }
+}
+
+OpenOptions reading() {
+  OpenOptions o;
+  o.read_only = true;
+  o.record_damage = false;
+  return o;
 }
 
 }  // namespace
 
-Result<CheckReport> check_database(const std::string& path) {
-  OpenOptions options;
-  options.read_only = true;
-  auto db = Database::open(DatabaseLocation::sqlite(path), options);
-  if (!db)
-    return make_error(db.error());
+std::vector<std::string> CheckReport::findings() const {
+  std::vector<std::string> out = problems;
+  for (const DamagedRow& row : damaged_rows)
+    out.push_back("damaged row: " + row.describe());
+  return out;
+}
+
+Result<CheckReport> check_database(const Database& db) {
   CheckReport report;
-  auto version = db.value().schema_version();
+  auto version = db.schema_version();
   if (!version)
     return make_error(version.error());
   report.schema_version = version.value();
-  auto integrity = pragma_rows(db.value(), "PRAGMA integrity_check");
-  if (!integrity)
-    return make_error(integrity.error());
-  report.integrity_ok = integrity.value().size() == 1 && integrity.value().front() == "ok";
-  if (!report.integrity_ok)
-    report.problems = integrity.value();
-  auto fk = pragma_rows(db.value(), "PRAGMA foreign_key_check");
-  if (!fk)
-    return make_error(fk.error());
-  for (const std::string& row : fk.value()) {
-    report.problems.push_back("foreign key violation (table rowid parent fkid): " + row);
-    report.integrity_ok = false;
+  report.integrity_ok = true;
+  if (db.dialect().backend() == Backend::kSqlite) {
+    const std::vector<std::string> integrity = pragma_findings(db, "PRAGMA integrity_check(100)");
+    if (integrity != std::vector<std::string>{"ok"}) {
+      report.integrity_ok = false;
+      report.problems = integrity;
+    }
+    for (const std::string& row : pragma_findings(db, "PRAGMA foreign_key_check")) {
+      report.problems.push_back("foreign key violation (table rowid parent fkid): " + row);
+      report.integrity_ok = false;
+    }
+  }
+  auto scan = verify_row_checksums(db);
+  if (!scan) {
+    report.problems.push_back(scan.error());
+    return report;
+  }
+  report.checksums_verified = scan.value().applicable;
+  report.rows_verified = scan.value().rows_verified;
+  report.damaged_rows = std::move(scan.value().damaged);
+  for (std::string& unreadable : scan.value().unreadable)
+    report.problems.push_back(std::move(unreadable));
+  return report;
+}
+
+Result<CheckReport> check_database(const std::string& path) {
+  auto db = Database::open(DatabaseLocation::sqlite(path), reading());
+  if (!db)
+    return make_error(db.error());
+  auto report = check_database(db.value());
+  if (!report)
+    return report;
+  if (Status s = db.value().check_unchanged(); !s)
+    return make_error(s.error());
+  CheckReport& r = report.value();
+  if (!r.ok()) {
+    std::vector<std::string> findings;
+    for (const std::string& f : r.findings())
+      findings.push_back("check: " + f);
+    if (detail::append_damage_record(path, findings))
+      r.record_written = detail::damage_record_path(path);
+  } else if (db.value().damage_record()) {
+    if (::unlink(detail::damage_record_path(path).c_str()) == 0)
+      r.record_removed = detail::damage_record_path(path);
   }
   return report;
 }
 
 Status backup_database(const std::string& source_path, const std::string& dest_path,
                        const ProgressCallback& progress) {
-  OpenOptions options;
-  options.read_only = true;
-  auto source = Database::open(DatabaseLocation::sqlite(source_path), options);
+  auto source = Database::open(DatabaseLocation::sqlite(source_path), reading());
   if (!source)
     return make_error("backup: " + source.error());
-  sqlite3* from = raw_handle(source.value());
-  if (from == nullptr)
-    return make_error("backup: " + source_path + ": no SQLite handle");
-
-  const std::string tmp = temporary_path_for(dest_path);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  if (fd < 0) {
-    return make_error("backup: cannot write " + dest_path + ": " + std::strerror(errno));
-  }
-  ::close(fd);
+  auto tmp = copy_to_temporary(source.value(), dest_path, progress);
+  if (!tmp)
+    return make_error("backup to " + dest_path + ": " + tmp.error());
   auto fail = [&](const std::string& message) {
-    ::unlink(tmp.c_str());
-    ::unlink((tmp + "-journal").c_str());
+    remove_database_files(tmp.value());
     return make_error("backup to " + dest_path + ": " + message);
   };
-  sqlite3* to = nullptr;
-  if (sqlite3_open_v2(tmp.c_str(), &to, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-    const std::string message = to != nullptr ? sqlite3_errmsg(to) : "out of memory";
-    sqlite3_close(to);
-    return fail(message);
+  // Verify the copy before it may replace anything.
+  {
+    auto copy = Database::open(DatabaseLocation::sqlite(tmp.value()), reading());
+    if (!copy)
+      return fail("the copy cannot be read back: " + copy.error());
+    auto report = check_database(copy.value());
+    if (!report)
+      return fail("the copy cannot be checked: " + report.error());
+    if (!report.value().ok()) {
+      const auto findings = report.value().findings();
+      return fail("the copy fails its check (" + std::to_string(findings.size()) +
+                  " findings, first: " + findings.front() + "); " + source_path +
+                  " may be damaged: check it");
+    }
   }
-  Status copied = copy_pages(from, to, "copy", progress);
-  if (copied) {
-    // Verify the copy before it may replace anything.
-    sqlite3_stmt* stmt = nullptr;
-    sqlite3_prepare_v2(to, "PRAGMA integrity_check", -1, &stmt, nullptr);
-    const bool ok =
-        stmt != nullptr && sqlite3_step(stmt) == SQLITE_ROW &&
-        std::strcmp(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0)), "ok") == 0;
-    sqlite3_finalize(stmt);
-    if (!ok)
-      copied = make_error("the copy failed its integrity check");
-  }
-  sqlite3_close(to);
-  if (!copied)
-    return fail(copied.error());
-  const int sync_fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-  if (sync_fd < 0 || ::fsync(sync_fd) != 0) {
-    if (sync_fd >= 0)
-      ::close(sync_fd);
-    return fail(std::string("cannot flush: ") + std::strerror(errno));
-  }
-  ::close(sync_fd);
-  if (::rename(tmp.c_str(), dest_path.c_str()) != 0) {
-    return fail(std::strerror(errno));
-  }
+  if (Status s = source.value().check_unchanged(); !s)
+    return fail(s.error());
+  if (Status s = put_in_place(tmp.value(), dest_path, true); !s)
+    return fail(s.error());
   return {};
 }
 
-Status restore_database(const std::string& backup_path, const std::string& target_path,
-                        const ProgressCallback& progress) {
-  auto report = check_database(backup_path);
-  if (!report)
-    return make_error("restore: " + report.error());
-  if (!report.value().integrity_ok) {
-    std::string first = report.value().problems.empty() ? "" : report.value().problems.front();
-    return make_error("restore: backup " + backup_path + " fails its integrity check: " + first);
+Result<RestoreReport> restore_database(const std::string& backup_path,
+                                       const std::string& target_path,
+                                       const ProgressCallback& progress) {
+  const std::string unchanged = "; nothing was changed";
+  struct stat backup_st {
+  }, target_st{};
+  const bool target_exists = ::stat(target_path.c_str(), &target_st) == 0;
+  if (target_exists && ::stat(backup_path.c_str(), &backup_st) == 0 &&
+      backup_st.st_dev == target_st.st_dev && backup_st.st_ino == target_st.st_ino) {
+    return make_error("refusing the backup " + backup_path + ": it is the database itself" +
+                      unchanged);
   }
-  {
-    OpenOptions options;
-    options.migrate = false;
-    auto target = Database::open(DatabaseLocation::sqlite(target_path), options);
-    if (!target)
-      return make_error("restore: " + target.error());
-    sqlite3* to = raw_handle(target.value());
-    if (to == nullptr)
-      return make_error("restore: " + target_path + ": no SQLite handle");
-    sqlite3* from = nullptr;
-    if (sqlite3_open_v2(backup_path.c_str(), &from, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-      const std::string message = from != nullptr ? sqlite3_errmsg(from) : "out of memory";
-      sqlite3_close(from);
-      return make_error("restore: cannot read " + backup_path + ": " + message);
+
+  // The backup: an EgoReach database of a known version that passes every check.
+  auto source = Database::open(DatabaseLocation::sqlite(backup_path), reading());
+  if (!source)
+    return make_error("refusing the backup: " + source.error() + unchanged);
+  auto source_report = check_database(source.value());
+  if (!source_report)
+    return make_error("refusing the backup: " + source_report.error() + unchanged);
+  const std::vector<int> known = known_schema_versions();
+  if (std::find(known.begin(), known.end(), source_report.value().schema_version) == known.end()) {
+    return make_error("refusing the backup " + backup_path + ": unknown schema version " +
+                      std::to_string(source_report.value().schema_version) + unchanged);
+  }
+  if (!source_report.value().ok()) {
+    const auto findings = source_report.value().findings();
+    return make_error("refusing the backup " + backup_path + ": it fails its check (" +
+                      std::to_string(findings.size()) + " findings, first: " + findings.front() +
+                      ")" + unchanged);
+  }
+
+  // The target: nothing yet, or an EgoReach database (damaged or not) nobody else uses.
+  RestoreReport report;
+  std::optional<Database> current;
+  if (target_exists) {
+    auto opened = Database::open(DatabaseLocation::sqlite(target_path), reading());
+    if (!opened) {
+      return make_error("refusing to replace " + target_path + ": " + opened.error() + unchanged +
+                        " (move it away to restore into its place)");
     }
-    // The backup API replaces the target's pages in one write transaction: other
-    // connections see the old content or the new, never a mix.
-    Status copied = copy_pages(from, to, "restore into " + target_path, progress);
-    sqlite3_close(from);
-    if (!copied)
-      return copied;
+    if (opened.value().read_mode() == ReadMode::kShared) {
+      return make_error("refusing to replace " + target_path +
+                        ": it is in use by another process (a dashboard or a game): close it, then "
+                        "restore" +
+                        unchanged);
+    }
+    if (auto counts = count_rows(opened.value()))
+      report.before = counts.value();
+    current.emplace(std::move(opened).value());
   }
-  // Reopening migrates a backup from an earlier version.
-  auto reopened = Database::open(DatabaseLocation::sqlite(target_path));
-  if (!reopened)
-    return make_error("restore: " + reopened.error());
-  return {};
+
+  // The new content, complete, migrated and checked in a temporary file beside the target.
+  auto prepared = copy_to_temporary(source.value(), target_path, {});
+  if (!prepared)
+    return make_error("restore into " + target_path + ": " + prepared.error() + unchanged);
+  const std::string fresh = prepared.value();
+  auto fail = [&](const std::string& message) {
+    remove_database_files(fresh);
+    return make_error("restore into " + target_path + ": " + message + unchanged);
+  };
+  {
+    OpenOptions migrating;
+    migrating.record_damage = false;
+    auto db = Database::open(DatabaseLocation::sqlite(fresh), migrating);
+    if (!db)
+      return fail(db.error());
+    auto checked = check_database(db.value());
+    if (!checked)
+      return fail(checked.error());
+    if (!checked.value().ok())
+      return fail("the migrated copy fails its check: " + checked.value().findings().front());
+    auto counts = count_rows(db.value());
+    if (!counts)
+      return fail(counts.error());
+    report.restored = counts.value();
+  }
+  ::unlink((fresh + "-sessions.lock").c_str());
+  if (Status s = source.value().check_unchanged(); !s)
+    return fail(s.error());
+
+  if (!current) {
+    if (Status s = put_in_place(fresh, target_path, false); !s)
+      return fail(s.error());
+    return report;
+  }
+
+  // Keep what is there now, then replace it in one transaction of the target.
+  const std::string safety = safety_copy_path(target_path);
+  auto kept = copy_to_temporary(*current, safety, {});
+  if (!kept)
+    return fail("cannot keep a safety copy: " + kept.error());
+  if (Status s = put_in_place(kept.value(), safety, false); !s) {
+    remove_database_files(kept.value());
+    return fail("cannot keep a safety copy: " + s.error());
+  }
+  auto drop_safety = [&](const std::string& message) {
+    remove_database_files(safety);
+    return fail(message);
+  };
+  if (Status s = current->check_unchanged(); !s)
+    return drop_safety(s.error());
+  current.reset();
+  sqlite3* to = nullptr;
+  sqlite3* from = nullptr;
+  Status swapped;
+  if (sqlite3_open_v2(target_path.c_str(), &to, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    swapped = make_error(to != nullptr ? sqlite3_errmsg(to) : "out of memory");
+  } else if (sqlite3_open_v2(fresh.c_str(), &from, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    swapped = make_error(from != nullptr ? sqlite3_errmsg(from) : "out of memory");
+  } else {
+    sqlite3_busy_timeout(to, 10000);
+    // The backup API writes the target's pages in one transaction: other connections see
+    // the old content or the new, never a mix; a failure rolls back.
+    swapped = copy_pages(from, to, "replacing " + target_path, progress);
+  }
+  sqlite3_close(from);
+  sqlite3_close(to);
+  if (!swapped)
+    return drop_safety(swapped.error());
+  remove_database_files(fresh);
+  report.safety_copy = safety;
+  // The damage record describes what was replaced: it goes with the safety copy.
+  const std::string record = detail::damage_record_path(target_path);
+  if (::access(record.c_str(), F_OK) == 0)
+    ::rename(record.c_str(), detail::damage_record_path(safety).c_str());
+  return report;
 }
 
 }  // namespace egoreach::db

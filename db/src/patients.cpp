@@ -183,6 +183,8 @@ Result<std::vector<PatientSummary>> PatientRepository::list(const Principal& who
     s.last_session_ms = detail::opt_int(r.value(4));
     out.push_back(std::move(s));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table patients: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

@@ -189,6 +189,8 @@ Result<std::vector<Program>> ProgramRepository::list_for_patient(const Principal
   std::vector<Program> out;
   while (q.value().next())
     out.push_back(read_program(q.value()));
+  if (Status read = detail::rows_read(db_, q.value(), "table programs: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

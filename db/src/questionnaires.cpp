@@ -91,6 +91,8 @@ Result<std::vector<QuestionnaireResponse>> QuestionnaireRepository::list_for_pat
     resp.answered_at_ms = r.value(4).toLongLong();
     out.push_back(std::move(resp));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table questionnaire_responses: list"); !read)
+    return make_error(read.error());
   q.value().finish();
   for (QuestionnaireResponse& resp : out) {
     const QVariant rid(static_cast<qlonglong>(resp.id));
@@ -101,6 +103,8 @@ Result<std::vector<QuestionnaireResponse>> QuestionnaireRepository::list_for_pat
     while (a.value().next()) {
       resp.data.answers[detail::str(a.value().value(0).toString())] = a.value().value(1).toDouble();
     }
+    if (Status read = detail::rows_read(db_, a.value(), "table questionnaire_answers: list"); !read)
+      return make_error(read.error());
     auto s = detail::run(db_, "SELECT scale, score FROM questionnaire_scores WHERE response_id = ?",
                          {rid}, "table questionnaire_scores: list");
     if (!s)
@@ -108,6 +112,8 @@ Result<std::vector<QuestionnaireResponse>> QuestionnaireRepository::list_for_pat
     while (s.value().next()) {
       resp.data.scores[detail::str(s.value().value(0).toString())] = s.value().value(1).toDouble();
     }
+    if (Status read = detail::rows_read(db_, s.value(), "table questionnaire_scores: list"); !read)
+      return make_error(read.error());
   }
   return out;
 }

@@ -83,6 +83,7 @@ std::uint64_t RecordingWriter::dropped_frames() const {
 void RecordingWriter::run(DatabaseLocation location, std::promise<Status> opened) {
   OpenOptions open_options;
   open_options.migrate = false;  // the game's process opened (and migrated) it already
+  open_options.create_if_missing = false;
   auto db = Database::open(location, open_options);
   if (!db) {
     opened.set_value(make_error("recording writer: " + db.error()));

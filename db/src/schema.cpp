@@ -1,9 +1,13 @@
 #include "egoreach/db/schema.h"
 
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "egoreach/db/row_checksums.h"
 #include "sql.h"
+#include "stored_checksums.h"
 
 namespace egoreach::db {
 
@@ -13,7 +17,21 @@ struct Migration {
   int version;
   std::vector<const char*> ddl;  // portable DDL, see Dialect::expand_ddl
   bool audit_guard = false;      // make audit_log append-only after the DDL
+  // Work on the existing rows after the DDL, in the same transaction.
+  Status (*rows)(const Database& db, std::string_view where) = nullptr;
 };
+
+// Version 7: the checksums of whatever recordings and details exist when it runs (of the
+// bytes as stored, so whichever recording format earlier migrations left), and the
+// application id that marks the file as an EgoReach database.
+Status add_row_checksums(const Database& db, std::string_view where) {
+  if (Status s = detail::fill_row_checksums(db, where); !s)
+    return s;
+  if (const std::string stamp = db.dialect().stamp_application_id(kApplicationId); !stamp.empty()) {
+    return detail::run_plain(db, stamp, where);
+  }
+  return {};
+}
 
 // Never edit a released migration: add a new one. Times are milliseconds since the Unix
 // epoch (UTC), lengths metres, durations seconds, gains dB; booleans are 0/1 integers.
@@ -191,6 +209,15 @@ const std::vector<Migration>& migrations() {
        {
            "ALTER TABLE trials ADD COLUMN details {TEXT}",
        }},
+      // Checksums of the stored bytes of each recording and each trial's details (SHA-256,
+      // hexadecimal; details_sha256 NULL with details), see egoreach/db/row_checksums.h.
+      {7,
+       {
+           "ALTER TABLE motion_recordings ADD COLUMN data_sha256 {TEXT}",
+           "ALTER TABLE trials ADD COLUMN details_sha256 {TEXT}",
+       },
+       false,
+       &add_row_checksums},
   };
   return list;
 }
@@ -204,10 +231,106 @@ Result<int> read_version(const Database& db) {
   return q.value().value(0).toInt();
 }
 
+// The tables the migrations up to `version` create ("CREATE TABLE <name> (").
+std::set<std::string> expected_tables(int version) {
+  std::set<std::string> out;
+  const std::string create = "CREATE TABLE ";
+  for (const Migration& m : migrations()) {
+    if (m.version > version)
+      break;
+    for (const char* ddl : m.ddl) {
+      const std::string text(ddl);
+      if (text.rfind(create, 0) == 0)
+        out.insert(
+            text.substr(create.size(), text.find_first_of(" (", create.size()) - create.size()));
+    }
+  }
+  return out;
+}
+
+Result<std::set<std::string>> existing_tables(const Database& db) {
+  auto q = detail::run(db, db.dialect().list_tables(), {}, "list of tables");
+  if (!q)
+    return make_error(q.error());
+  std::set<std::string> out;
+  while (q.value().next())
+    out.insert(detail::str(q.value().value(0).toString()));
+  if (Status s = detail::rows_read(db, q.value(), "list of tables"); !s)
+    return make_error(s.error());
+  out.erase("egoreach_schema_version");
+  return out;
+}
+
+std::string joined(const std::set<std::string>& names, std::size_t at_most = 5) {
+  std::string out;
+  std::size_t n = 0;
+  for (const std::string& name : names) {
+    if (n == at_most)
+      return out + ", ...";
+    out += (n++ > 0 ? ", " : "") + name;
+  }
+  return out;
+}
+
 }  // namespace
 
 int latest_schema_version() {
   return migrations().back().version;
+}
+
+std::vector<int> known_schema_versions() {
+  std::vector<int> out;
+  for (const Migration& m : migrations())
+    out.push_back(m.version);
+  return out;
+}
+
+Status check_egoreach_schema(const Database& db, bool allow_empty) {
+  const std::string where = db.location().describe();
+  auto version = db.schema_version();
+  if (!version)
+    return make_error(version.error());
+  const int v = version.value();
+  if (v > latest_schema_version()) {
+    return make_error(where + ": written by a newer EgoReach (schema version " + std::to_string(v) +
+                      ", this build knows up to " + std::to_string(latest_schema_version()) +
+                      "); refusing to open it so that nothing is lost");
+  }
+  auto tables = existing_tables(db);
+  if (!tables)
+    return make_error(where + ": not a readable database: " + tables.error());
+  if (v <= 0) {
+    if (!tables.value().empty()) {
+      return make_error(where + ": not an EgoReach database (no EgoReach schema version; it has " +
+                        "tables " + joined(tables.value()) + ")");
+    }
+    if (!allow_empty) {
+      return make_error(where +
+                        ": an empty database, not an initialised EgoReach database (it has no "
+                        "tables)");
+    }
+    return {};
+  }
+  std::set<std::string> missing;
+  for (const std::string& name : expected_tables(v)) {
+    if (tables.value().count(name) == 0)
+      missing.insert(name);
+  }
+  if (!missing.empty()) {
+    return make_error(where + ": not an EgoReach database (schema version " + std::to_string(v) +
+                      " but no table " + joined(missing) + ")");
+  }
+  if (v >= kRowChecksumVersion && !db.dialect().read_application_id().empty()) {
+    auto q = detail::run(db, db.dialect().read_application_id(), {}, where + ": application id");
+    if (!q)
+      return make_error(q.error());
+    if (!q.value().next() || q.value().value(0).toLongLong() != kApplicationId) {
+      return make_error(where +
+                        ": not an EgoReach database (its SQLite application id is not "
+                        "EgoReach's)");
+    }
+  }
+  return {};
 }
 
 Status migrate(const Database& db, int target_version) {
@@ -220,9 +343,11 @@ Status migrate(const Database& db, int target_version) {
     if (Status s = detail::run_plain(db, sql, where + ": schema version store"); !s)
       return s;
   }
+  int previous = 0;  // each migration starts from the version of the one before it
   for (const Migration& m : migrations()) {
     if (m.version > target_version)
       break;
+    const int from = std::exchange(previous, m.version);
     const std::string step = where + ": migration to schema version " + std::to_string(m.version);
     auto tx = detail::WriteTransaction::begin(db, step);
     if (!tx)
@@ -242,9 +367,9 @@ Status migrate(const Database& db, int target_version) {
     }
     if (current.value() >= m.version)
       continue;
-    if (current.value() != m.version - 1) {
+    if (current.value() != from) {
       return make_error(step + ": found version " + std::to_string(current.value()) +
-                        ", expected " + std::to_string(m.version - 1));
+                        ", expected " + std::to_string(from));
     }
     for (const char* ddl : m.ddl) {
       if (Status s = detail::run_plain(db, db.dialect().expand_ddl(ddl), step); !s)
@@ -255,6 +380,10 @@ Status migrate(const Database& db, int target_version) {
         if (Status s = detail::run_plain(db, sql, step + ": audit_log guard"); !s)
           return s;
       }
+    }
+    if (m.rows != nullptr) {
+      if (Status s = m.rows(db, step); !s)
+        return s;
     }
     if (Status s = detail::run_plain(db, db.dialect().write_version(m.version), step); !s) {
       return s;

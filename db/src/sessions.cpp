@@ -2,6 +2,7 @@
 
 #include "egoreach/db/audit_log.h"
 #include "sql.h"
+#include "stored_checksums.h"
 
 namespace egoreach::db {
 
@@ -10,7 +11,8 @@ namespace {
 constexpr const char* kColumns =
     "id, patient_id, program_id, game, started_by, started_at_ms, ended_at_ms, status";
 
-Session read_session(const QSqlQuery& r) {
+// A status the schema's CHECK never lets in can only come from a damaged file.
+Result<Session> read_session(const Database& db, const QSqlQuery& r) {
   Session s;
   s.id = r.value(0).toLongLong();
   s.patient_id = r.value(1).toLongLong();
@@ -19,7 +21,10 @@ Session read_session(const QSqlQuery& r) {
   s.started_by = detail::str(r.value(4).toString());
   s.started_at_ms = r.value(5).toLongLong();
   s.ended_at_ms = detail::opt_int(r.value(6));
-  s.status = parse_session_status(detail::str(r.value(7).toString())).value();
+  auto status = parse_session_status(detail::str(r.value(7).toString()));
+  if (!status)
+    return detail::damaged_row(db, {"sessions", s.id, std::nullopt, std::nullopt, status.error()});
+  s.status = status.value();
   return s;
 }
 
@@ -31,6 +36,8 @@ Result<std::vector<std::int64_t>> active_sessions(const Database& db) {
   std::vector<std::int64_t> ids;
   while (q.value().next())
     ids.push_back(q.value().value(0).toLongLong());
+  if (Status read = detail::rows_read(db, q.value(), "table sessions: find active"); !read)
+    return make_error(read.error());
   return ids;
 }
 
@@ -185,8 +192,10 @@ Result<Session> SessionRepository::get(const Principal& who, std::int64_t sessio
     return make_error(q.error());
   if (!q.value().next())
     return make_error("table sessions: no session " + std::to_string(session_id));
-  Session s = read_session(q.value());
-  if (Status st = require_patient_access(who, s.patient_id, "read the sessions"); !st) {
+  auto s = read_session(db_, q.value());
+  if (!s)
+    return s;
+  if (Status st = require_patient_access(who, s.value().patient_id, "read the sessions"); !st) {
     return make_error(st.error());
   }
   return s;
@@ -204,8 +213,14 @@ Result<std::vector<Session>> SessionRepository::list_for_patient(const Principal
   if (!q)
     return make_error(q.error());
   std::vector<Session> out;
-  while (q.value().next())
-    out.push_back(read_session(q.value()));
+  while (q.value().next()) {
+    auto s = read_session(db_, q.value());
+    if (!s)
+      return make_error(s.error());
+    out.push_back(std::move(s).value());
+  }
+  if (Status read = detail::rows_read(db_, q.value(), "table sessions: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

@@ -49,6 +49,15 @@ std::optional<std::string> opt_text(const QVariant& v) {
 }
 
 namespace {
+
+// SQLITE_CORRUPT and SQLITE_NOTADB: the file is damaged, whatever the statement was.
+bool reports_damage(const Database& db, const QSqlError& e) {
+  if (db.dialect().backend() != Backend::kSqlite)
+    return false;
+  const QString code = e.nativeErrorCode();
+  return code == QStringLiteral("11") || code == QStringLiteral("26");
+}
+
 std::string describe_error(const QSqlError& e) {
   std::string text = str(e.databaseText());
   if (text.empty())
@@ -58,28 +67,39 @@ std::string describe_error(const QSqlError& e) {
   }
   return text;
 }
+
+std::string failure(const Database& db, std::string_view where, const QSqlError& e) {
+  std::string message = std::string(where) + ": " + describe_error(e);
+  if (reports_damage(db, e))
+    db.note_damage(db.location().describe() + ": " + message);
+  return message;
+}
+
 }  // namespace
 
 Result<QSqlQuery> run(const Database& db, std::string_view sql, const std::vector<QVariant>& binds,
                       std::string_view where) {
   QSqlQuery query(db.connection());
   query.setForwardOnly(true);
-  if (!query.prepare(qs(sql))) {
-    return make_error(std::string(where) + ": " + describe_error(query.lastError()));
-  }
+  if (!query.prepare(qs(sql)))
+    return make_error(failure(db, where, query.lastError()));
   for (const QVariant& value : binds)
     query.addBindValue(value);
-  if (!query.exec()) {
-    return make_error(std::string(where) + ": " + describe_error(query.lastError()));
-  }
+  if (!query.exec())
+    return make_error(failure(db, where, query.lastError()));
   return query;
+}
+
+Status rows_read(const Database& db, const QSqlQuery& query, std::string_view where) {
+  if (query.lastError().isValid())
+    return make_error(failure(db, where, query.lastError()));
+  return {};
 }
 
 Status run_plain(const Database& db, const std::string& sql, std::string_view where) {
   QSqlQuery query(db.connection());
-  if (!query.exec(qs(sql))) {
-    return make_error(std::string(where) + ": " + describe_error(query.lastError()));
-  }
+  if (!query.exec(qs(sql)))
+    return make_error(failure(db, where, query.lastError()));
   return {};
 }
 
@@ -102,6 +122,10 @@ Result<WriteTransaction> WriteTransaction::begin(const Database& db, std::string
   if (db.read_only()) {
     return make_error(std::string(where) + ": the database " + db.location().describe() +
                       " was opened read-only");
+  }
+  if (db.damaged()) {
+    return make_error(std::string(where) + ": refusing to write to " + db.location().describe() +
+                      ", found damaged: " + db.damage());
   }
   if (Status s = run_plain(db, db.dialect().begin_write(), where); !s)
     return make_error(s.error());

@@ -43,13 +43,16 @@ Result<QSqlQuery> run(const Database& db, std::string_view sql, const std::vecto
                       std::string_view where);
 // Runs a statement without parameters, unprepared (DDL, PRAGMAs, trigger bodies).
 Status run_plain(const Database& db, const std::string& sql, std::string_view where);
+// After a loop over `query.next()`: an error when the loop ended because a row could not
+// be read (a damaged file) rather than at the last row, so no row is skipped silently.
+Status rows_read(const Database& db, const QSqlQuery& query, std::string_view where);
 // Runs an INSERT ... RETURNING id and gives the id.
 Result<std::int64_t> insert_returning_id(const Database& db, std::string_view sql,
                                          const std::vector<QVariant>& binds,
                                          std::string_view where);
 
 // A write transaction (BEGIN IMMEDIATE on SQLite); rolls back on destruction unless
-// commit() succeeded.
+// commit() succeeded. Refused on a read-only connection and on one that found damage.
 class WriteTransaction {
  public:
   static Result<WriteTransaction> begin(const Database& db, std::string_view where);

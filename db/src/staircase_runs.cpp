@@ -111,6 +111,8 @@ Result<std::vector<StaircaseRun>> StaircaseRunRepository::list_for_patient(
     run.created_at_ms = r.value(7).toLongLong();
     out.push_back(std::move(run));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table staircase_runs: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

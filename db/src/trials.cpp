@@ -8,7 +8,9 @@
 
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/motion_format.h"
+#include "egoreach/db/row_checksums.h"
 #include "sql.h"
+#include "stored_checksums.h"
 
 namespace egoreach::db {
 
@@ -18,6 +20,20 @@ constexpr const char* kColumns =
     "t.id, t.session_id, t.trial_index, t.started_at_ms, t.ended_at_ms, t.target_x_m, "
     "t.target_y_m, t.target_z_m, t.gain_db, t.success, t.movement_time_s, t.peak_speed_m_s, "
     "t.path_length_ratio, t.sparc, t.ldlj, t.detected, t.details";
+
+// The columns to select: kColumns, then the details checksum from schema version 7 on.
+struct TrialColumns {
+  std::string sql;
+  bool checksummed = false;
+};
+Result<TrialColumns> trial_columns(const Database& db) {
+  auto checksums = detail::has_row_checksums(db);
+  if (!checksums)
+    return make_error(checksums.error());
+  if (!checksums.value())
+    return TrialColumns{kColumns, false};
+  return TrialColumns{std::string(kColumns) + ", t.details_sha256", true};
+}
 
 Trial read_trial(const QSqlQuery& r) {
   Trial t;
@@ -55,6 +71,28 @@ Result<std::pair<std::int64_t, std::string>> session_owner(const Database& db,
   auto out = std::make_pair(static_cast<std::int64_t>(q.value().value(0).toLongLong()),
                             detail::str(q.value().value(1).toString()));
   q.value().finish();
+  return out;
+}
+
+// Every row of a trial query (kColumns then the details checksum), each one's details
+// verified: a damaged row is an error naming it, never a trial left out or returned wrong.
+Result<std::vector<Trial>> read_verified_trials(const Database& db, QSqlQuery& q, bool checksummed,
+                                                std::string_view where) {
+  std::vector<Trial> out;
+  while (q.next()) {
+    Trial t = read_trial(q);
+    if (checksummed) {
+      const QVariant details = q.value(16);
+      if (auto problem = detail::checksum_problem(details.toString().toUtf8(), details.isNull(),
+                                                  q.value(17), "details")) {
+        return detail::damaged_row(db,
+                                   {"trials", t.id, std::nullopt, t.record.session_id, *problem});
+      }
+    }
+    out.push_back(std::move(t));
+  }
+  if (Status s = detail::rows_read(db, q, where); !s)
+    return make_error(s.error());
   return out;
 }
 
@@ -127,8 +165,8 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
       db_,
       "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, target_x_m, "
       "target_y_m, target_z_m, gain_db, success, movement_time_s, peak_speed_m_s, "
-      "path_length_ratio, sparc, ldlj, detected, details) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-      "?, ?, ?, ?, ?)",
+      "path_length_ratio, sparc, ldlj, detected, details, details_sha256) VALUES (?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
       {QVariant(static_cast<qlonglong>(trial.session_id)), QVariant(trial.trial_index),
        QVariant(static_cast<qlonglong>(trial.started_at_ms)),
        QVariant(static_cast<qlonglong>(trial.ended_at_ms)), QVariant(trial.target_pos_world_m.x),
@@ -137,19 +175,19 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
        detail::opt(trial.peak_speed_m_s), detail::opt(trial.path_length_ratio),
        detail::opt(trial.sparc), detail::opt(trial.ldlj),
        trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int(),
-       detail::opt(trial.details_json)},
+       detail::opt(trial.details_json), detail::checksum_value(trial.details_json)},
       where);
   if (!id)
     return make_error(id.error());
   if (motion) {
+    const QByteArray data(motion->bytes.data(), static_cast<qsizetype>(motion->bytes.size()));
     auto m = detail::run(
         db_,
-        "INSERT INTO motion_recordings (trial_id, format_version, joint_count, frame_count, data) "
-        "VALUES (?, ?, ?, ?, ?)",
+        "INSERT INTO motion_recordings (trial_id, format_version, joint_count, "
+        "frame_count, data, data_sha256) VALUES (?, ?, ?, ?, ?, ?)",
         {QVariant(static_cast<qlonglong>(id.value())),
          QVariant(static_cast<int>(kMotionFormatVersion)), QVariant(motion->joint_count),
-         QVariant(motion->frame_count),
-         QVariant(QByteArray(motion->bytes.data(), static_cast<qsizetype>(motion->bytes.size())))},
+         QVariant(motion->frame_count), QVariant(data), detail::checksum_value(data)},
         "table motion_recordings: commit");
     if (!m)
       return make_error(m.error());
@@ -175,16 +213,16 @@ Result<std::vector<Trial>> TrialRepository::list_for_session(const Principal& wh
   if (Status s = require_patient_access(who, owner.value().first, "read the trials"); !s) {
     return make_error(s.error());
   }
+  auto columns = trial_columns(db_);
+  if (!columns)
+    return make_error(columns.error());
   auto q = detail::run(db_,
-                       std::string("SELECT ") + kColumns +
+                       "SELECT " + columns.value().sql +
                            " FROM trials t WHERE t.session_id = ? ORDER BY t.trial_index",
                        {QVariant(static_cast<qlonglong>(session_id))}, where);
   if (!q)
     return make_error(q.error());
-  std::vector<Trial> out;
-  while (q.value().next())
-    out.push_back(read_trial(q.value()));
-  return out;
+  return read_verified_trials(db_, q.value(), columns.value().checksummed, where);
 }
 
 Result<std::vector<Trial>> TrialRepository::list_for_patient(const Principal& who,
@@ -192,26 +230,31 @@ Result<std::vector<Trial>> TrialRepository::list_for_patient(const Principal& wh
   if (Status s = require_patient_access(who, patient_id, "read the trials"); !s) {
     return make_error(s.error());
   }
+  auto columns = trial_columns(db_);
+  if (!columns)
+    return make_error(columns.error());
   auto q = detail::run(db_,
-                       std::string("SELECT ") + kColumns +
+                       "SELECT " + columns.value().sql +
                            " FROM trials t JOIN sessions s ON s.id = t.session_id "
                            "WHERE s.patient_id = ? ORDER BY s.started_at_ms, s.id, t.trial_index",
                        {QVariant(static_cast<qlonglong>(patient_id))}, "table trials: list");
   if (!q)
     return make_error(q.error());
-  std::vector<Trial> out;
-  while (q.value().next())
-    out.push_back(read_trial(q.value()));
-  return out;
+  return read_verified_trials(db_, q.value(), columns.value().checksummed, "table trials: list");
 }
 
 Result<std::optional<MotionBlob>> TrialRepository::motion(const Principal& who,
                                                           std::int64_t trial_id) const {
   const std::string where = "table motion_recordings: read";
+  auto checksummed = detail::has_row_checksums(db_);
+  if (!checksummed)
+    return make_error(checksummed.error());
   auto q = detail::run(db_,
-                       "SELECT s.patient_id, m.joint_count, m.frame_count, m.data FROM trials t "
-                       "JOIN sessions s ON s.id = t.session_id "
-                       "LEFT JOIN motion_recordings m ON m.trial_id = t.id WHERE t.id = ?",
+                       std::string("SELECT s.patient_id, m.joint_count, m.frame_count, m.data, "
+                                   "m.id, t.session_id, ") +
+                           (checksummed.value() ? "m.data_sha256" : "NULL") +
+                           " FROM trials t JOIN sessions s ON s.id = t.session_id "
+                           "LEFT JOIN motion_recordings m ON m.trial_id = t.id WHERE t.id = ?",
                        {QVariant(static_cast<qlonglong>(trial_id))}, where);
   if (!q)
     return make_error(q.error());
@@ -221,12 +264,19 @@ Result<std::optional<MotionBlob>> TrialRepository::motion(const Principal& who,
       !s) {
     return make_error(s.error());
   }
-  if (q.value().value(1).isNull())
+  if (q.value().value(4).isNull())
     return std::optional<MotionBlob>();
   MotionBlob blob;
   blob.joint_count = q.value().value(1).toInt();
   blob.frame_count = q.value().value(2).toInt();
   const QByteArray bytes = q.value().value(3).toByteArray();
+  if (checksummed.value()) {
+    if (auto problem = detail::checksum_problem(bytes, q.value().value(3).isNull(),
+                                                q.value().value(6), "data")) {
+      return detail::damaged_row(db_, {"motion_recordings", q.value().value(4).toLongLong(),
+                                       trial_id, q.value().value(5).toLongLong(), *problem});
+    }
+  }
   blob.bytes.assign(bytes.constData(), static_cast<std::size_t>(bytes.size()));
   return std::optional<MotionBlob>(std::move(blob));
 }
@@ -259,6 +309,8 @@ Result<std::vector<SessionProgress>> TrialRepository::progress(const Principal& 
     p.mean_movement_time_s = detail::opt_real(r.value(7));
     out.push_back(p);
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table trials: progress"); !read)
+    return make_error(read.error());
   return out;
 }
 

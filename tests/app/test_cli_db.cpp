@@ -58,7 +58,7 @@ void TestCliDb::init_creates_an_owner_only_database_and_check_passes() {
   const QString db = path("init.sqlite");
   Run r = cli({QStringLiteral("db"), QStringLiteral("init"), QStringLiteral("--db"), db});
   QVERIFY2(r.code == 0, qPrintable(r.err));
-  QCOMPARE(r.out.trimmed(), QStringLiteral("initialised %1 (schema version 4)").arg(db));
+  QCOMPARE(r.out.trimmed(), QStringLiteral("initialised %1 (schema version 7)").arg(db));
   QCOMPARE(QFileInfo(db).permissions() & 0x7777, QFileDevice::ReadOwner | QFileDevice::WriteOwner |
                                                      QFileDevice::ReadUser |
                                                      QFileDevice::WriteUser);

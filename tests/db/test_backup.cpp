@@ -93,7 +93,7 @@ void TestBackup::backup_and_restore_round_trip() {
   add_patients(live, 50, 10);
   QCOMPARE(pseudonyms(live).size(), std::size_t{60});
   const std::string backup_bytes = read_file(copy);
-  Status restored = restore_database(copy, live);
+  auto restored = restore_database(copy, live);
   QVERIFY2(restored.ok(), restored.ok() ? "" : restored.error().c_str());
   QCOMPARE(pseudonyms(live), before);
   QVERIFY(read_file(copy) == backup_bytes);  // the backup is never modified
@@ -167,7 +167,7 @@ void TestBackup::corrupt_or_newer_sources_are_refused_untouched() {
   const std::string target = dir.filePath(QStringLiteral("target.sqlite")).toStdString();
   add_patients(target, 0, 3);
   const std::string target_bytes = read_file(target);
-  Status r = restore_database(garbage, target);
+  auto r = restore_database(garbage, target);
   QVERIFY(!r.ok());
   QVERIFY2(r.error().find("not a database") != std::string::npos, r.error().c_str());
   QVERIFY(read_file(target) == target_bytes);
@@ -179,7 +179,7 @@ void TestBackup::corrupt_or_newer_sources_are_refused_untouched() {
     QSqlQuery q(db.value().connection());
     QVERIFY(q.exec(QStringLiteral("PRAGMA user_version = 99")));
   }
-  Status n = restore_database(newer, target);
+  auto n = restore_database(newer, target);
   QVERIFY(!n.ok());
   QVERIFY2(n.error().find("newer") != std::string::npos, n.error().c_str());
   QCOMPARE(pseudonyms(target).size(), std::size_t{3});

@@ -78,8 +78,10 @@ void TestCrashSafety::killed_writer_loses_no_committed_trial() {
 
   auto report = check_database(path);
   QVERIFY2(report.ok(), report.ok() ? "" : report.error().c_str());
-  QVERIFY2(report.value().integrity_ok,
-           report.value().problems.empty() ? "" : report.value().problems.front().c_str());
+  QVERIFY2(report.value().ok(),
+           report.value().findings().empty() ? "" : report.value().findings().front().c_str());
+  QVERIFY(report.value().checksums_verified);
+  QVERIFY(report.value().rows_verified >= total_reported);
   auto db = Database::open(scratch.location());
   QVERIFY(db.ok());
   for (const auto& [session, trials] : reported) {

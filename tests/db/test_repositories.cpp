@@ -275,7 +275,7 @@ void TestRepositories::trial_details_migrate_round_trip_and_refuse_bad_json() {
   auto opened = Database::open(scratch.location());  // migrates to the latest version
   QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
   const Database& db = opened.value();
-  QCOMPARE(db.schema_version().value(), 4);
+  QCOMPARE(db.schema_version().value(), latest_schema_version());
   TrialRepository trials(db);
   auto old_trials = trials.list_for_session(therapist(), old_session);
   QVERIFY2(old_trials.ok(), old_trials.ok() ? "" : old_trials.error().c_str());

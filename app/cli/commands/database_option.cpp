@@ -6,21 +6,51 @@
 
 namespace egoreach::cli {
 
+namespace {
+
+// The error, with what to do about it when the answer is another command.
+std::string with_advice(const std::string& error, const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    return "no database at " + path + " (create one with: egoreach-cli db init --db " + path + ")";
+  }
+  if (error.find("recorded as damaged") != std::string::npos) {
+    return error + ": egoreach-cli db restore --from BACKUP --db " + path;
+  }
+  return error;
+}
+
+}  // namespace
+
 std::string database_path(const ArgumentList& args) {
   if (auto path = args.value("db"))
     return *path;
   return db::default_database_path();
 }
 
-Result<db::Database> open_existing_database(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    return make_error("no database at " + path + " (create one with: egoreach-cli db init --db " +
-                      path + ")");
+Result<db::Database> open_database_for_reading(const std::string& command,
+                                               const std::string& path) {
+  db::OpenOptions options;
+  options.read_only = true;
+  auto db = db::Database::open(db::DatabaseLocation::sqlite(path), options);
+  if (!db)
+    return make_error(with_advice(db.error(), path));
+  if (db.value().damage_record()) {
+    std::fprintf(stderr,
+                 "egoreach-cli %s: warning: %s is recorded as damaged (see %s-damaged); check "
+                 "it with: egoreach-cli db check --db %s\n",
+                 command.c_str(), path.c_str(), path.c_str(), path.c_str());
   }
+  return db;
+}
+
+Result<db::Database> open_database_for_writing(const std::string& path) {
   db::OpenOptions options;
   options.create_if_missing = false;
-  return db::Database::open(db::DatabaseLocation::sqlite(path), options);
+  auto db = db::Database::open(db::DatabaseLocation::sqlite(path), options);
+  if (!db)
+    return make_error(with_advice(db.error(), path));
+  return db;
 }
 
 int report_error(const std::string& command, const std::string& message, int status) {

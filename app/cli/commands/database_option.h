@@ -11,8 +11,14 @@ namespace egoreach::cli {
 
 std::string database_path(const ArgumentList& args);
 
-// Opens an existing database read-write (migrating it); a clear error when there is none.
-Result<db::Database> open_existing_database(const std::string& path);
+// Opens an existing EgoReach database read-only: commands that only read never write it
+// (nor its -wal and -shm), and work on read-only media. A database recorded as damaged is
+// opened with a warning on standard error.
+Result<db::Database> open_database_for_reading(const std::string& command, const std::string& path);
+
+// Opens an existing EgoReach database read-write (migrating it): never creates one, and
+// refuses one recorded as damaged.
+Result<db::Database> open_database_for_writing(const std::string& path);
 
 // Prints "egoreach-cli <command>: <message>" on standard error and gives `status`.
 int report_error(const std::string& command, const std::string& message, int status = 1);

@@ -1,5 +1,7 @@
 // egoreach-cli db init|check|backup --to F|restore --from F [--db PATH] (SPEC section 8).
-// Progress of long copies goes to standard error; results to standard output.
+// Progress of long copies goes to standard error; results to standard output. Only init
+// creates a database; check and backup read it read-only; restore replaces it only with a
+// backup that passes every check, keeping the replaced database as a safety copy.
 
 #include <cstdio>
 
@@ -21,6 +23,12 @@ db::ProgressCallback progress_on_stderr(const char* what) {
       last = percent;
     }
   };
+}
+
+std::string describe(const db::DatabaseCounts& c) {
+  return std::to_string(c.patients) + " patients, " + std::to_string(c.sessions) + " sessions, " +
+         std::to_string(c.trials) + " trials (schema version " + std::to_string(c.schema_version) +
+         ")";
 }
 
 }  // namespace
@@ -54,22 +62,36 @@ int run_db_command(const std::vector<std::string>& raw) {
     auto db = db::Database::open(db::DatabaseLocation::sqlite(path));
     if (!db)
       return report_error(command, db.error());
-    std::printf("initialised %s (schema version %d)\n", path.c_str(),
-                db.value().schema_version().value());
+    auto version = db.value().schema_version();
+    if (!version)
+      return report_error(command, version.error());
+    std::printf("initialised %s (schema version %d)\n", path.c_str(), version.value());
     return 0;
   }
   if (action == "check") {
     auto report = db::check_database(path);
     if (!report)
       return report_error(command, report.error());
-    if (!report.value().integrity_ok) {
-      for (const std::string& problem : report.value().problems) {
-        std::fprintf(stderr, "egoreach-cli db check: %s: %s\n", path.c_str(), problem.c_str());
-      }
-      return report_error(command, path + " is damaged: restore it from a backup");
+    const db::CheckReport& r = report.value();
+    if (!r.ok()) {
+      for (const std::string& finding : r.findings())
+        std::fprintf(stderr, "egoreach-cli db check: %s: %s\n", path.c_str(), finding.c_str());
+      const std::string recorded =
+          r.record_written ? "; recorded in " + *r.record_written + ", so writes are refused"
+                           : "; the damage record could not be written";
+      return report_error(command, path + " is damaged (" + std::to_string(r.findings().size()) +
+                                       " findings" + recorded +
+                                       "): restore it from a backup (egoreach-cli db restore "
+                                       "--from BACKUP --db " +
+                                       path + ")");
     }
-    std::printf("ok %s (schema version %d, integrity_check ok, foreign keys ok)\n", path.c_str(),
-                report.value().schema_version);
+    const std::string checksums = r.checksums_verified
+                                      ? std::to_string(r.rows_verified) + " row checksums ok"
+                                      : "no row checksums before schema version 7";
+    std::printf("ok %s (schema version %d, integrity_check ok, foreign keys ok, %s)\n",
+                path.c_str(), r.schema_version, checksums.c_str());
+    if (r.record_removed)
+      std::printf("removed the damage record %s\n", r.record_removed->c_str());
     return 0;
   }
   if (action == "backup") {
@@ -85,10 +107,19 @@ int run_db_command(const std::vector<std::string>& raw) {
   const auto from = args.value().value("from");
   if (!from)
     return report_error(command, "missing option --from FILE", 2);
-  Status s = db::restore_database(*from, path, progress_on_stderr("restore"));
-  if (!s)
-    return report_error(command, s.error());
-  std::printf("restored %s from %s\n", path.c_str(), from->c_str());
+  auto restored = db::restore_database(*from, path, progress_on_stderr("restore"));
+  if (!restored)
+    return report_error(command, restored.error());
+  const db::RestoreReport& r = restored.value();
+  std::printf("restored %s from %s: now %s\n", path.c_str(), from->c_str(),
+              describe(r.restored).c_str());
+  if (r.safety_copy) {
+    std::printf("replaced %s, kept as %s\n",
+                r.before ? describe(*r.before).c_str() : "a database that could not be counted",
+                r.safety_copy->c_str());
+  } else {
+    std::printf("there was no database at %s before\n", path.c_str());
+  }
   return 0;
 }
 

@@ -1,7 +1,8 @@
 // egoreach-cli export --db PATH --patient ID|PSEUDONYM --format csv|fhir|pdf --out PATH
 // [--identified]. csv: a new folder with sessions.csv, trials.csv and scores.csv; fhir: a
-// FHIR R4 Bundle (JSON). Pseudonymised unless --identified. Written through a temporary
-// file or folder renamed into place, so a failure leaves nothing half done.
+// FHIR R4 Bundle (JSON). Pseudonymised unless --identified. Reads the database read-only;
+// a damaged row of the patient is an error naming it, never left out. Written through a
+// temporary file or folder renamed into place, so a failure leaves nothing half done.
 
 #include <charconv>
 #include <cstdio>
@@ -60,7 +61,7 @@ int run_export_command(const std::vector<std::string>& raw) {
   if (format != "csv" && format != "fhir") {
     return report_error(cmd, "unknown --format '" + format + "' (expected csv, fhir or pdf)", 2);
   }
-  auto database = open_existing_database(*args.value().value("db"));
+  auto database = open_database_for_reading(cmd, *args.value().value("db"));
   if (!database)
     return report_error(cmd, database.error());
   auto patient = find_patient(database.value(), *args.value().value("patient"));
@@ -72,6 +73,8 @@ int run_export_command(const std::vector<std::string>& raw) {
     auto csv = db::export_patient_csv(database.value(), who, patient.value(), identified);
     if (!csv)
       return report_error(cmd, csv.error());
+    if (Status s = database.value().check_unchanged(); !s)
+      return report_error(cmd, s.error());
     Status s = db::write_folder_atomically(out, {{"sessions.csv", csv.value().sessions},
                                                  {"trials.csv", csv.value().trials},
                                                  {"scores.csv", csv.value().scores}});
@@ -81,6 +84,8 @@ int run_export_command(const std::vector<std::string>& raw) {
     auto bundle = db::export_patient_fhir(database.value(), who, patient.value(), identified);
     if (!bundle)
       return report_error(cmd, bundle.error());
+    if (Status s = database.value().check_unchanged(); !s)
+      return report_error(cmd, s.error());
     if (Status s = db::write_file_atomically(out, bundle.value()); !s) {
       return report_error(cmd, s.error());
     }

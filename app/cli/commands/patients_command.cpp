@@ -1,5 +1,6 @@
 // egoreach-cli patients list [--db PATH]: one patient per line, tab-separated:
 // id, pseudonym, affected side, number of sessions, date of the last session (UTC) or "-".
+// Reads the database read-only.
 
 #include <cstdio>
 #include <ctime>
@@ -18,12 +19,14 @@ int run_patients_command(const std::vector<std::string>& raw) {
   auto args = ArgumentList::parse("patients list", {raw.begin() + 1, raw.end()}, {{"db"}, {}});
   if (!args)
     return report_error("patients list", args.error(), 2);
-  auto db = open_existing_database(database_path(args.value()));
+  auto db = open_database_for_reading("patients list", database_path(args.value()));
   if (!db)
     return report_error("patients list", db.error());
   auto list = db::PatientRepository(db.value()).list(db::Principal::local_operator());
   if (!list)
     return report_error("patients list", list.error());
+  if (Status s = db.value().check_unchanged(); !s)
+    return report_error("patients list", s.error());
   for (const db::PatientSummary& p : list.value()) {
     char last[16] = "-";
     if (p.last_session_ms) {

@@ -1,7 +1,8 @@
 // egoreach-cli simulate-session --db PATH --patient ID --game NAME --trials N [--seed S]
 // (SPEC section 8): a whole session played headlessly by a simulated patient through the
 // real game code and database writes, printing "committed trial <n>" (flushed) as each
-// trial commits, then the session's summary.
+// trial commits, then the session's summary. The database must exist (an EgoReach database
+// not recorded as damaged): this command never creates one.
 
 #include <cstdio>
 
@@ -39,7 +40,7 @@ int run_simulate_session_command(const std::vector<std::string>& raw) {
       return report_error("simulate-session", "--seed must be a non-negative integer", 2);
     options.seed = static_cast<std::uint64_t>(seed.value());
   }
-  auto database = open_existing_database(*a.value("db"));
+  auto database = open_database_for_writing(*a.value("db"));
   if (!database)
     return report_error("simulate-session", database.error());
   auto result =

@@ -34,6 +34,14 @@ class Dialect {
   std::vector<std::string> version_store_setup() const;
   std::string read_version() const;
   std::string write_version(int version) const;
+  // A query giving 1 when the version store exists (empty on SQLite: it always does).
+  std::string version_store_exists() const;
+  // The names of the tables of the database (not the engine's own).
+  std::string list_tables() const;
+  // The SQLite header's application id: the query, and a statement setting it (both empty
+  // on PostgreSQL, which has none).
+  std::string read_application_id() const;
+  std::string stamp_application_id(int id) const;
   // Serialises concurrent migrations inside the migration transaction (empty: none needed,
   // BEGIN IMMEDIATE already does it on SQLite).
   std::string lock_for_migration() const;

@@ -7,13 +7,29 @@
 //   2  calibrations (body dimensions, JND), staircase runs, motion recordings
 //   3  questionnaire responses (answers, scores), clinical assessments, patient height
 //   4  trial details (JSON: targets, every reach's real and displayed metrics, their rules)
+//   7  checksums of each motion recording and each trial's details (row_checksums.h);
+//      the SQLite application id
+
+#include <cstdint>
+#include <vector>
 
 #include "egoreach/core/result.h"
 #include "egoreach/db/database.h"
 
 namespace egoreach::db {
 
+// PRAGMA application_id of an EgoReach SQLite file from version 7 on ("EgRe").
+inline constexpr std::int32_t kApplicationId = 0x45675265;
+
 int latest_schema_version();
+// Every version a migration leads to, in order.
+std::vector<int> known_schema_versions();
+
+// Ok when `db` holds an EgoReach database of a version this build knows (every table its
+// migrations create is there; from version 7 on SQLite, the application id), or, when
+// `allow_empty`, no tables at all (a database to initialise). The error names the
+// database and what is wrong: newer, empty, not EgoReach's.
+Status check_egoreach_schema(const Database& db, bool allow_empty);
 
 // Migrates from the current version up to `target_version` (<= latest). A database
 // whose version is above latest_schema_version() is refused: it comes from a newer build.
