@@ -4,6 +4,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -28,6 +31,33 @@ namespace {
 std::string next_connection_name() {
   static std::atomic<int> counter{0};
   return "egoreach-db-" + std::to_string(counter.fetch_add(1));
+}
+
+// The SQLite files this process has open through a Database (device, inode).
+class OpenFiles {
+ public:
+  bool contains(const FileKey& key) {
+    std::lock_guard lock(mutex_);
+    return counts_.count(key) > 0;
+  }
+  void add(const FileKey& key) {
+    std::lock_guard lock(mutex_);
+    ++counts_[key];
+  }
+  void remove(const FileKey& key) {
+    std::lock_guard lock(mutex_);
+    if (auto it = counts_.find(key); it != counts_.end() && --it->second == 0)
+      counts_.erase(it);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<FileKey, int> counts_;
+};
+
+OpenFiles& open_files() {
+  static OpenFiles files;
+  return files;
 }
 
 // Creates an empty file readable by its owner only, before SQLite sees it: SQLite gives
@@ -142,7 +172,8 @@ Database::Database(Database&& other) noexcept
       wal_stamp_(other.wal_stamp_),
       recovered_sessions_(std::move(other.recovered_sessions_)),
       damage_record_(std::move(other.damage_record_)),
-      damage_(std::move(other.damage_)) {
+      damage_(std::move(other.damage_)),
+      open_file_(std::exchange(other.open_file_, std::nullopt)) {
   other.connection_name_.clear();
 }
 
@@ -160,6 +191,7 @@ Database& Database::operator=(Database&& other) noexcept {
     recovered_sessions_ = std::move(other.recovered_sessions_);
     damage_record_ = std::move(other.damage_record_);
     damage_ = std::move(other.damage_);
+    open_file_ = std::exchange(other.open_file_, std::nullopt);
     other.connection_name_.clear();
   }
   return *this;
@@ -170,6 +202,10 @@ Database::~Database() {
 }
 
 void Database::close() {
+  if (open_file_) {
+    open_files().remove(*open_file_);
+    open_file_.reset();
+  }
   if (connection_name_.empty())
     return;
   {
@@ -246,7 +282,7 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
   const int target = options.target_version < 0 ? latest_schema_version() : options.target_version;
   Database db(location, next_connection_name(), options.read_only);
   const QString name = detail::qs(db.connection_name_);
-  bool may_initialise = false;
+  const bool may_initialise = options.create_if_missing && !options.read_only;
 
   if (location.backend == Backend::kSqlite) {
     const std::string& path = location.sqlite_path;
@@ -258,44 +294,48 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
         return make_error("no database at " + path);
       if (Status s = create_owner_only_file(path); !s)
         return make_error(s.error());
-      may_initialise = true;
     } else {
-      auto header = detail::probe_sqlite_file(path);
-      if (!header)
-        return make_error(header.error());
-      if (header.value().empty) {
-        if (!options.create_if_missing || options.read_only) {
+      const FileKey key{static_cast<std::uint64_t>(st.st_dev),
+                        static_cast<std::uint64_t>(st.st_ino)};
+      // A file another Database of this process has open was examined by that open, and
+      // is in use; reading it here would close a descriptor of it, which drops every
+      // POSIX lock the process holds on it, SQLite's included.
+      const bool open_here = open_files().contains(key);
+      bool in_use = open_here;
+      bool replayable = false;
+      if (!open_here) {
+        auto header = detail::probe_sqlite_file(path);
+        if (!header)
+          return make_error(header.error());
+        if (header.value().empty && !may_initialise)
           return make_error(path + ": an empty file (0 bytes), not an EgoReach database");
+        if (!header.value().empty) {
+          // The log first: a connection would replay it into the file it opens.
+          auto wal = detail::inspect_wal(path, header.value().page_size);
+          if (!wal)
+            return make_error(wal.error());
+          in_use = detail::sqlite_file_in_use(path);
+          replayable = wal.value().committed_frames > 0;
+          if (replayable && !in_use) {
+            if (Status s = check_orphan_log(path); !s)
+              return make_error(s.error());
+          }
         }
-        may_initialise = true;
-      } else {
-        // The log first: a connection would replay it into the file it opens.
-        auto wal = detail::inspect_wal(path, header.value().page_size);
-        if (!wal)
-          return make_error(wal.error());
-        const bool in_use = detail::sqlite_file_in_use(path);
-        const bool replayable = wal.value().committed_frames > 0;
-        if (replayable && !in_use) {
-          if (Status s = check_orphan_log(path); !s)
-            return make_error(s.error());
-        }
-        if (options.read_only) {
-          db.read_mode_ = in_use       ? ReadMode::kShared
-                          : replayable ? ReadMode::kPrivateView
-                                       : ReadMode::kImmutable;
-          db.file_stamp_ = stamp(path);
-          db.wal_stamp_ = stamp(path + "-wal");
-        } else {
-          if (Status s = check_writable(path); !s)
-            return make_error(s.error());
-        }
-        db.damage_record_ = detail::read_damage_record(path);
-        if (db.damage_record_ && !options.read_only && options.refuse_if_damaged) {
-          return make_error(
-              path + ": recorded as damaged (" + detail::damage_record_path(path) +
-              "): refusing to write to it; restore it from a backup (the record lists what "
-              "was found)");
-        }
+      }
+      if (options.read_only) {
+        db.read_mode_ = in_use       ? ReadMode::kShared
+                        : replayable ? ReadMode::kPrivateView
+                                     : ReadMode::kImmutable;
+        db.file_stamp_ = stamp(path);
+        db.wal_stamp_ = stamp(path + "-wal");
+      } else if (Status s = check_writable(path); !s) {
+        return make_error(s.error());
+      }
+      db.damage_record_ = detail::read_damage_record(path);
+      if (db.damage_record_ && !options.read_only && options.refuse_if_damaged) {
+        return make_error(path + ": recorded as damaged (" + detail::damage_record_path(path) +
+                          "): refusing to write to it; restore it from a backup (the record "
+                          "lists what was found)");
       }
     }
     QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
@@ -332,6 +372,12 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
       QSqlQuery q(c);
       q.exec(QStringLiteral("PRAGMA busy_timeout = ") + QString::number(options.busy_timeout_ms));
     }
+    struct stat opened {};
+    if (::stat(path.c_str(), &opened) == 0) {
+      db.open_file_ = FileKey{static_cast<std::uint64_t>(opened.st_dev),
+                              static_cast<std::uint64_t>(opened.st_ino)};
+      open_files().add(*db.open_file_);
+    }
   } else {
     db.read_mode_ = ReadMode::kServer;
     auto info = parse_pg_conninfo(location.pg_conninfo);
@@ -353,7 +399,7 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
         return make_error(s.error());
       }
     }
-    if (Status s = check_egoreach_schema(db, options.create_if_missing && !options.read_only); !s)
+    if (Status s = check_egoreach_schema(db, may_initialise); !s)
       return make_error(s.error());
   }
 

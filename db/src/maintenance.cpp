@@ -33,14 +33,23 @@ sqlite3* raw_handle(const Database& db) {
 }
 
 // Copies every page of `from` into `to`, retrying while another process holds a lock.
+// The copy is one snapshot of `from`: a read transaction held across the steps (in WAL
+// mode it never blocks writers), so writes by other connections neither mix into the copy
+// nor restart it, however often they come.
 Status copy_pages(sqlite3* from, sqlite3* to, const std::string& what,
                   const ProgressCallback& progress) {
+  if (sqlite3_exec(from, "BEGIN; SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) !=
+      SQLITE_OK) {
+    return make_error(what + ": " + sqlite3_errmsg(from));
+  }
   sqlite3_backup* backup = sqlite3_backup_init(to, "main", from, "main");
-  if (backup == nullptr)
+  if (backup == nullptr) {
+    sqlite3_exec(from, "ROLLBACK", nullptr, nullptr, nullptr);
     return make_error(what + ": " + sqlite3_errmsg(to));
+  }
   int rc = SQLITE_OK;
   do {
-    rc = sqlite3_backup_step(backup, 64);  // small steps let writers in between
+    rc = sqlite3_backup_step(backup, 256);
     if (progress) {
       const int total = sqlite3_backup_pagecount(backup);
       progress(total - sqlite3_backup_remaining(backup), total);
@@ -50,6 +59,7 @@ Status copy_pages(sqlite3* from, sqlite3* to, const std::string& what,
     }
   } while (rc == SQLITE_OK || rc == SQLITE_BUSY || rc == SQLITE_LOCKED);
   const int finish = sqlite3_backup_finish(backup);
+  sqlite3_exec(from, "ROLLBACK", nullptr, nullptr, nullptr);
   if (rc != SQLITE_DONE || finish != SQLITE_OK) {
     return make_error(what + ": " + sqlite3_errstr(rc != SQLITE_DONE ? rc : finish));
   }

@@ -92,25 +92,58 @@ Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page
   // Walk the frames as SQLite's recovery does: stop at the first frame with other salts
   // or a broken checksum chain; what counts is up to the last commit frame before it.
   std::vector<unsigned char> frame(kFrameHeaderBytes + summary.page_size);
+  auto read_frame = [&] {
+    in.read(reinterpret_cast<char*>(frame.data()), static_cast<std::streamsize>(frame.size()));
+    return in.gcount() == static_cast<std::streamsize>(frame.size()) && be32(&frame[0]) != 0 &&
+           be32(&frame[8]) == salt1 && be32(&frame[12]) == salt2;
+  };
+  auto checksum_after = [&](Checksum seed) {
+    seed.add(frame.data(), 8, big_endian);
+    seed.add(frame.data() + kFrameHeaderBytes, summary.page_size, big_endian);
+    return seed;
+  };
   Checksum chain = header_sum;
   std::uint32_t frames = 0;
-  for (;;) {
-    in.read(reinterpret_cast<char*>(frame.data()), static_cast<std::streamsize>(frame.size()));
-    if (in.gcount() != static_cast<std::streamsize>(frame.size()))
+  bool broken = false;
+  while (read_frame()) {
+    const Checksum next = checksum_after(chain);
+    if (!next.equals(&frame[16])) {
+      broken = true;
       break;
-    if (be32(&frame[0]) == 0 || be32(&frame[8]) != salt1 || be32(&frame[12]) != salt2)
-      break;
-    Checksum next = chain;
-    next.add(frame.data(), 8, big_endian);
-    next.add(frame.data() + kFrameHeaderBytes, summary.page_size, big_endian);
-    if (!next.equals(&frame[16]))
-      break;
+    }
     chain = next;
     ++frames;
     if (be32(&frame[4]) != 0) {  // a commit frame: the database size in pages after it
       summary.committed_frames = frames;
       ++summary.transactions;
     }
+  }
+  if (!broken)
+    return summary;
+  // SQLite drops everything from a frame that fails its checksum. Past it, each frame can
+  // still be checked against the checksum stored in the frame before. Only the last
+  // transaction can be cut short by a crash (each commit is flushed before the next
+  // transaction starts), so intact commits of two more transactions after the break mean
+  // the log was damaged after it was written: refuse rather than let them be dropped.
+  const std::uint32_t bad_frame = frames + 1;
+  Checksum stored;
+  stored.s1 = be32(&frame[16]);
+  stored.s2 = be32(&frame[20]);
+  int later_commits = 0;
+  while (read_frame()) {
+    const Checksum next = checksum_after(stored);
+    if (next.equals(&frame[16]) && be32(&frame[4]) != 0)
+      ++later_commits;
+    stored.s1 = be32(&frame[16]);
+    stored.s2 = be32(&frame[20]);
+  }
+  if (later_commits >= 2) {
+    return make_error(path + ": the write-ahead log of " + db_path + " is damaged: frame " +
+                      std::to_string(bad_frame) + " fails its checksum, and " +
+                      std::to_string(later_commits) +
+                      " committed transactions after it would be dropped; nothing was changed: "
+                      "restore the database from a backup, or move the -wal away to open it "
+                      "without them");
   }
   return summary;
 }

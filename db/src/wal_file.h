@@ -24,7 +24,9 @@ struct WalSummary {
 
 // Reads `<db_path>-wal`. Refuses, naming the file, a log that SQLite would ignore or that
 // cannot belong to a database of `db_page_size`: too short for its header, a wrong magic
-// or format version, a header failing its checksum, another page size.
+// or format version, a header failing its checksum, another page size; and a log damaged
+// after it was written: a frame failing its checksum followed by intact commits of two
+// more transactions (SQLite would drop them silently; a crash cuts only the last one).
 Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page_size);
 
 }  // namespace egoreach::db::detail

@@ -11,6 +11,14 @@ if(EGOREACH_QEMU_X86_64 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 egoreach_add_test(test_cli_db SOURCES test_cli_db.cpp LIBRARIES egoreach::db LABEL app)
 add_dependencies(test_cli_db egoreach-cli)
+egoreach_add_test(test_cli_db_safety SOURCES test_cli_db_safety.cpp
+  LIBRARIES egoreach::db egoreach_db_test_support LABEL app)
+add_dependencies(test_cli_db_safety egoreach-cli egoreach-play egoreach_db_test_worker)
+target_compile_definitions(test_cli_db_safety PRIVATE
+  EGOREACH_DB_TEST_WORKER="$<TARGET_FILE:egoreach_db_test_worker>")
+egoreach_add_test(test_cli_db_fuzz SOURCES test_cli_db_fuzz.cpp
+  LIBRARIES egoreach::db egoreach::session egoreach_db_test_support LABEL app)
+add_dependencies(test_cli_db_fuzz egoreach-cli)
 egoreach_add_test(test_cli_metrics SOURCES test_cli_metrics.cpp LABEL app)
 add_dependencies(test_cli_metrics egoreach-cli)
 egoreach_add_test(test_cli_simulate_session SOURCES test_cli_simulate_session.cpp

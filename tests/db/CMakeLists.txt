@@ -16,7 +16,8 @@ set_target_properties(egoreach_db_test_worker PROPERTIES
 egoreach_target_warnings(egoreach_db_test_worker)
 
 foreach(unit schema accounts roles audit repositories motion_format recording_writer
-        backup csv_export fhir_export crash_safety two_processes)
+        backup csv_export fhir_export crash_safety two_processes row_checksums read_only_open
+        restore)
   egoreach_add_test(test_db_${unit} SOURCES test_${unit}.cpp
     LIBRARIES egoreach::db egoreach_db_test_support LABEL db)
 endforeach()

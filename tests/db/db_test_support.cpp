@@ -6,9 +6,16 @@
 #include <sstream>
 
 #include <unistd.h>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
+
+#include "egoreach/db/motion_format.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/trials.h"
 
 namespace egoreach::db::testing {
 
@@ -100,6 +107,109 @@ std::string read_file(const std::string& path) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+std::string file_digest(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.exists())
+    return "absent";
+  if (!f.open(QIODevice::ReadOnly))
+    return "unreadable";
+  QCryptographicHash hash(QCryptographicHash::Sha256);
+  hash.addData(&f);
+  return hash.result().toHex().toStdString();
+}
+
+std::map<std::string, std::string> database_digests(const std::string& path) {
+  std::map<std::string, std::string> out;
+  for (const char* suffix : {"", "-wal", "-shm"})
+    out[path + suffix] = file_digest(path + suffix);
+  return out;
+}
+
+std::vector<std::string> folder_listing(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const QString& name :
+       QDir(QString::fromStdString(dir))
+           .entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System,
+                      QDir::Name)) {
+    out.push_back(name.toStdString());
+  }
+  return out;
+}
+
+std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int trials) {
+  std::vector<std::int64_t> ids;
+  PatientRepository patient_repo(db);
+  SessionRepository sessions(db);
+  TrialRepository trial_repo(db);
+  for (int p = 0; p < patients; ++p) {
+    const std::int64_t pid =
+        patient_repo.create(therapist(), patient_named("S" + std::to_string(100 + p))).value();
+    auto running = sessions.start(therapist(), pid, std::nullopt, "reaching", 1000000).value();
+    for (int k = 0; k < trials; ++k) {
+      TrialRecord t;
+      t.session_id = running.id;
+      t.trial_index = k;
+      t.started_at_ms = 1000000 + k * 5000;
+      t.ended_at_ms = t.started_at_ms + 1500;
+      t.target_pos_world_m = {0.1 * k, 1.2, 0.3};
+      t.gain_db = 1.5;
+      t.success = k % 2 == 0;
+      std::string details = "{\"patient\": " + std::to_string(p) + ", \"samples\": [";
+      for (int i = 0; i < 400; ++i)
+        details += (i > 0 ? ", " : "") + std::to_string(k * 1000 + i) + ".125";
+      t.details_json = details + "]}";
+      MotionEncoder encoder(20);
+      std::vector<JointSample> joints(20);
+      for (int f = 0; f < 90; ++f) {
+        for (int j = 0; j < 20; ++j)
+          joints[static_cast<std::size_t>(j)].position_world_m = {
+              0.01f * static_cast<float>(j), 0.001f * static_cast<float>(f), 0.5f};
+        encoder.add(f / 90.0, joints);
+      }
+      MotionBlob blob;
+      blob.joint_count = 20;
+      blob.frame_count = static_cast<int>(encoder.frame_count());
+      blob.bytes = encoder.take();
+      ids.push_back(trial_repo.commit(therapist(), t, blob).value());
+    }
+    (void)sessions.finish(therapist(), running, SessionStatus::kCompleted, 2000000);
+  }
+  return ids;
+}
+
+std::string copy_with_pending_log(const std::string& source, const std::string& dest,
+                                  const std::vector<std::string>& pseudonyms) {
+  static std::atomic<int> counter{0};
+  const QString name = QStringLiteral("egoreach-test-log-%1").arg(counter.fetch_add(1));
+  std::string error;
+  {
+    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+    c.setDatabaseName(QString::fromStdString(source));
+    if (!c.open())
+      return c.lastError().text().toStdString();
+    QSqlQuery q(c);
+    if (!q.exec(QStringLiteral("PRAGMA wal_autocheckpoint = 0")))
+      error = q.lastError().text().toStdString();
+    for (const std::string& pseudonym : pseudonyms) {
+      if (error.empty() &&
+          !q.exec(QStringLiteral("INSERT INTO patients (pseudonym, created_at_ms, updated_at_ms) "
+                                 "VALUES ('%1', 0, 0)")
+                      .arg(QString::fromStdString(pseudonym)))) {
+        error = q.lastError().text().toStdString();
+      }
+    }
+    for (const char* suffix : {"", "-wal", "-shm"}) {
+      const QString to = QString::fromStdString(dest + suffix);
+      QFile::remove(to);
+      if (error.empty() && !QFile::copy(QString::fromStdString(source + suffix), to))
+        error = "cannot copy " + source + suffix;
+    }
+    c.close();
+  }
+  QSqlDatabase::removeDatabase(name);
+  return error;
 }
 
 Principal therapist(std::int64_t user_id) {

@@ -3,8 +3,10 @@
 // database per test when EGOREACH_TEST_PGSQL names a server, and seeded principals.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <QTemporaryDir>
 
@@ -43,6 +45,26 @@ PatientData patient_named(const std::string& pseudonym);
 
 // Reads a whole file; empty when missing.
 std::string read_file(const std::string& path);
+
+// SHA-256 of a file's bytes (hexadecimal), or "absent": to show files unchanged.
+std::string file_digest(const std::string& path);
+// The digests of the database file and its -wal and -shm.
+std::map<std::string, std::string> database_digests(const std::string& path);
+// The names in a folder, sorted.
+std::vector<std::string> folder_listing(const std::string& dir);
+
+// A small clinic written through the repositories: `patients` patients with one completed
+// session of `trials` trials each, every trial with details (a few kilobytes of JSON, so
+// they spill into overflow pages) and a motion recording (20 joints, 90 frames). Gives the
+// trial ids.
+std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int trials);
+
+// Copies the SQLite database at `source` to `dest` as a process killed mid-session leaves
+// it: one patient per pseudonym, each committed in its own transaction to the write-ahead
+// log only, the -wal and -shm files beside the copy, no process using them. Empty on
+// success, else what failed.
+std::string copy_with_pending_log(const std::string& source, const std::string& dest,
+                                  const std::vector<std::string>& pseudonyms);
 
 // A staff principal as the repositories see it (no account row needed for role checks).
 Principal therapist(std::int64_t user_id = 900001);

@@ -21,6 +21,10 @@
 // finding is appended to the damage record "<database>-damaged", which makes every later
 // read-write open refuse until the database is restored (or checked clean).
 //
+// Within one process, a file another Database has open is in use and is not examined again
+// (closing any descriptor of a file drops every POSIX lock the process holds on it,
+// SQLite's included), so every SQLite connection of the process goes through Database.
+//
 // A Database belongs to the thread that opened it (a Qt SQL rule); open another one per
 // thread or process.
 
@@ -28,6 +32,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <QSqlDatabase>
@@ -37,6 +42,9 @@
 #include "egoreach/db/dialect.h"
 
 namespace egoreach::db {
+
+// An open file's identity: device and inode.
+using FileKey = std::pair<std::uint64_t, std::uint64_t>;
 
 struct OpenOptions {
   // Initialise a database that does not exist yet or is empty (0 bytes; on PostgreSQL a
@@ -117,6 +125,7 @@ class Database {
   std::vector<std::int64_t> recovered_sessions_;
   std::optional<std::string> damage_record_;
   mutable std::string damage_;
+  std::optional<FileKey> open_file_;  // SQLite: registered as open in this process
 };
 
 }  // namespace egoreach::db
