@@ -150,8 +150,10 @@ Error damaged_row(const Database& db, const DamagedRow& row) {
 
 Status fill_row_checksums(const Database& db, std::string_view where) {
   for (const ChecksummedColumn& c : kColumns) {
+    // NULL values keep their NULL checksum.
     const std::string read = std::string("SELECT id, ") + c.value + " FROM " + c.table +
-                             " WHERE id > ? ORDER BY id LIMIT " + std::to_string(kBatchRows);
+                             " WHERE id > ? AND " + c.value + " IS NOT NULL ORDER BY id LIMIT " +
+                             std::to_string(kBatchRows);
     const std::string write =
         std::string("UPDATE ") + c.table + " SET " + c.checksum + " = ? WHERE id = ?";
     std::int64_t last = 0;
@@ -163,8 +165,7 @@ Status fill_row_checksums(const Database& db, std::string_view where) {
           return make_error(q.error());
         while (q.value().next()) {
           const QVariant value = q.value().value(1);
-          batch.emplace_back(q.value().value(0).toLongLong(),
-                             value.isNull() ? null_text() : checksum_value(stored_bytes(value)));
+          batch.emplace_back(q.value().value(0).toLongLong(), checksum_value(stored_bytes(value)));
         }
         if (Status s = rows_read(db, q.value(), where); !s)
           return s;
