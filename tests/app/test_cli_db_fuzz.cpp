@@ -36,11 +36,6 @@ using namespace egoreach;
 using namespace egoreach::db::testing;
 namespace fs = std::filesystem;
 
-struct Page {
-  std::int64_t number;
-  int payload;
-};
-
 class TestCliDbFuzz : public QObject {
   Q_OBJECT
  private slots:
@@ -52,7 +47,7 @@ class TestCliDbFuzz : public QObject {
   std::string clinic_;       // the pristine small clinic
   std::string foreign_wal_;  // another clinic's log
   std::string pending_;      // the clinic with a pending log (its -wal and -shm beside it)
-  std::vector<Page> content_pages_;
+  std::vector<ContentPage> content_pages_;
   std::int64_t pages_ = 0;
 };
 
@@ -97,46 +92,37 @@ struct Dump {
   QByteArray all, checksummed;
 };
 Dump dump_of(const std::string& path) {
-  static int counter = 0;
-  const QString name = QStringLiteral("dump-%1").arg(counter++);
   Dump d;
-  {
-    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
-    c.setDatabaseName(QStringLiteral("file:%1?mode=ro&immutable=1").arg(q(path)));
-    if (c.open()) {
-      QCryptographicHash all(QCryptographicHash::Sha256), sums(QCryptographicHash::Sha256);
-      QSqlQuery tables(c);
-      bool ok = tables.exec(
-          QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"));
-      QStringList names;
-      while (ok && tables.next())
-        names << tables.value(0).toString();
-      ok = ok && !tables.lastError().isValid() && !names.isEmpty();
-      for (const QString& table : names) {
-        QSqlQuery rows(c);
-        ok = ok && rows.exec(QStringLiteral("SELECT * FROM %1 ORDER BY rowid").arg(table));
-        while (ok && rows.next()) {
-          for (int i = 0; i < rows.record().count(); ++i) {
-            const QByteArray v = rows.value(i).toByteArray();
-            all.addData(v);
-            all.addData(QByteArrayView("\x1f", 1));
-            const QString column = rows.record().fieldName(i);
-            if ((table == QStringLiteral("motion_recordings") &&
-                 (column == QStringLiteral("data") || column == QStringLiteral("data_sha256"))) ||
-                (table == QStringLiteral("trials") && column.startsWith(QStringLiteral("details"))))
-              sums.addData(v);
-          }
+  with_plain_reader(path, [&](QSqlDatabase& c) {
+    QCryptographicHash all(QCryptographicHash::Sha256), sums(QCryptographicHash::Sha256);
+    QSqlQuery tables(c);
+    bool ok = tables.exec(
+        QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"));
+    QStringList names;
+    while (ok && tables.next())
+      names << tables.value(0).toString();
+    ok = ok && !tables.lastError().isValid() && !names.isEmpty();
+    for (const QString& table : names) {
+      QSqlQuery rows(c);
+      ok = ok && rows.exec(QStringLiteral("SELECT * FROM %1 ORDER BY rowid").arg(table));
+      while (ok && rows.next()) {
+        for (int i = 0; i < rows.record().count(); ++i) {
+          const QByteArray v = rows.value(i).toByteArray();
+          all.addData(v);
+          all.addData(QByteArrayView("\x1f", 1));
+          const QString column = rows.record().fieldName(i);
+          if ((table == QStringLiteral("motion_recordings") &&
+               (column == QStringLiteral("data") || column == QStringLiteral("data_sha256"))) ||
+              (table == QStringLiteral("trials") && column.startsWith(QStringLiteral("details"))))
+            sums.addData(v);
         }
-        ok = ok && !rows.lastError().isValid();
       }
-      d.readable = ok;
-      d.all = all.result();
-      d.checksummed = sums.result();
+      ok = ok && !rows.lastError().isValid();
     }
-    c.close();
-  }
-  QSqlDatabase::removeDatabase(name);
+    d.readable = ok;
+    d.all = all.result();
+    d.checksummed = sums.result();
+  });
   return d;
 }
 
@@ -212,20 +198,7 @@ void TestCliDbFuzz::initTestCase() {
   const Run check = cli({"db", "check", "--db", q(clinic_)});
   QVERIFY2(check.code == 0, qPrintable(check.err));
   pages_ = static_cast<std::int64_t>(fs::file_size(clinic_)) / kPageSize;
-  {
-    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("p"));
-    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
-    c.setDatabaseName(QStringLiteral("file:%1?mode=ro&immutable=1").arg(q(clinic_)));
-    QVERIFY(c.open());
-    QSqlQuery s(c);
-    QVERIFY(
-        s.exec(QStringLiteral("SELECT pageno, payload FROM dbstat WHERE name IN "
-                              "('motion_recordings', 'trials') AND pagetype = 'overflow'")));
-    while (s.next())
-      content_pages_.push_back({s.value(0).toLongLong(), s.value(1).toInt()});
-    c.close();
-  }
-  QSqlDatabase::removeDatabase(QStringLiteral("p"));
+  content_pages_ = content_pages(clinic_);
   QVERIFY(content_pages_.size() > 20);
   const std::string others = dir_.filePath(QStringLiteral("others")).toStdString();
   fs::create_directories(others);
@@ -267,17 +240,7 @@ void TestCliDbFuzz::corrupted_copies_never_crash_a_command_nor_change_a_file() {
         b = static_cast<char>(rng());
       write_at(db, page * kPageSize + rng() % (kPageSize - length), bytes);
     } else if (kind == "content") {
-      const Page page = content_pages_[rng() % content_pages_.size()];
-      const int length = 1 + static_cast<int>(rng() % 32);
-      const int offset =
-          4 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, page.payload - length)));
-      const std::string old =
-          read_file(db).substr(static_cast<std::size_t>((page.number - 1) * kPageSize + offset),
-                               static_cast<std::size_t>(length));
-      std::string bytes = old;
-      for (char& b : bytes)
-        b = static_cast<char>(b ^ static_cast<char>(1 + rng() % 255));  // every byte changes
-      write_at(db, (page.number - 1) * kPageSize + offset, bytes);
+      damage_content(db, content_pages_[rng() % content_pages_.size()], rng, 32);
     } else if (kind == "truncated") {
       fs::resize_file(db, rng() % fs::file_size(db));
     } else if (kind == "foreign-wal") {

@@ -81,26 +81,18 @@ std::vector<QStringList> every_command(const std::string& db, const QString& out
 
 // Counts of a database, read independently with plain SQL.
 QString counts_of(const std::string& path) {
-  const QString name = QStringLiteral("counts-%1").arg(q(path));
   QString out;
-  {
-    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
-    c.setDatabaseName(QStringLiteral("file:%1?mode=ro&immutable=1").arg(q(path)));
-    if (c.open()) {
-      QSqlQuery s(c);
-      if (s.exec(QStringLiteral("SELECT (SELECT COUNT(*) FROM patients), (SELECT COUNT(*) FROM "
-                                "sessions), (SELECT COUNT(*) FROM trials)")) &&
-          s.next()) {
-        out = QStringLiteral("%1 patients, %2 sessions, %3 trials")
-                  .arg(s.value(0).toLongLong())
-                  .arg(s.value(1).toLongLong())
-                  .arg(s.value(2).toLongLong());
-      }
+  with_plain_reader(path, [&](QSqlDatabase& c) {
+    QSqlQuery s(c);
+    if (s.exec(QStringLiteral("SELECT (SELECT COUNT(*) FROM patients), (SELECT COUNT(*) FROM "
+                              "sessions), (SELECT COUNT(*) FROM trials)")) &&
+        s.next()) {
+      out = QStringLiteral("%1 patients, %2 sessions, %3 trials")
+                .arg(s.value(0).toLongLong())
+                .arg(s.value(1).toLongLong())
+                .arg(s.value(2).toLongLong());
     }
-    c.close();
-  }
-  QSqlDatabase::removeDatabase(name);
+  });
   return out;
 }
 
@@ -275,31 +267,11 @@ void TestCliDbSafety::an_empty_file_is_never_turned_into_a_clinic() {
 }
 
 void TestCliDbSafety::damaged_copies_are_found_and_refuse_writes() {
-  // The pages holding recordings and details (overflow pages, SQLite's dbstat), each with
-  // the table it belongs to.
-  struct Page {
-    qlonglong number;
-    int payload;
-    QString table;
-  };
-  std::vector<Page> pages;
-  {
-    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("d"));
-    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
-    c.setDatabaseName(QStringLiteral("file:%1?mode=ro&immutable=1").arg(q(demo_)));
-    QVERIFY(c.open());
-    QSqlQuery s(c);
-    QVERIFY(
-        s.exec(QStringLiteral("SELECT pageno, payload, name FROM dbstat WHERE name IN "
-                              "('motion_recordings', 'trials') AND pagetype = 'overflow'")));
-    while (s.next())
-      pages.push_back({s.value(0).toLongLong(), s.value(1).toInt(), s.value(2).toString()});
-    c.close();
-  }
-  QSqlDatabase::removeDatabase(QStringLiteral("d"));
-  std::vector<Page> detail_pages;
-  for (const Page& p : pages) {
-    if (p.table == QStringLiteral("trials"))
+  // The pages holding recordings and details, each with the table it belongs to.
+  const std::vector<ContentPage> pages = content_pages(demo_);
+  std::vector<ContentPage> detail_pages;
+  for (const ContentPage& p : pages) {
+    if (p.table == "trials")
       detail_pages.push_back(p);
   }
   QVERIFY(pages.size() > 1000 && !detail_pages.empty());
@@ -310,27 +282,15 @@ void TestCliDbSafety::damaged_copies_are_found_and_refuse_writes() {
     const std::string copy = clinic_copy("damaged");
     fs::remove(copy + "-damaged");
     // Half the copies damage trial details, half recordings (most pages are recordings).
-    const Page page =
+    const ContentPage& page =
         c % 2 == 0 ? detail_pages[rng() % detail_pages.size()] : pages[rng() % pages.size()];
-    const int length = 1 + static_cast<int>(rng() % 32);
-    const int offset =
-        4 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, page.payload - length)));
-    {
-      std::fstream f(copy, std::ios::in | std::ios::out | std::ios::binary);
-      for (int i = 0; i < length; ++i) {
-        const std::streamoff at = (page.number - 1) * 4096 + offset + i;
-        f.seekg(at);
-        const int old = f.get();
-        f.seekp(at);
-        f.put(static_cast<char>(old ^ (1 + static_cast<int>(rng() % 255))));
-      }
-    }
+    damage_content(copy, page, rng, 32);
     const std::string damaged_digest = file_digest(copy);
     const Run check = cli({"db", "check", "--db", q(copy)});
     QVERIFY2(check.code == 1, qPrintable(QStringLiteral("copy %1: %2").arg(c).arg(check.out)));
     const QRegularExpression named(QStringLiteral("damaged row: table %1 id \\d+ \\((trial \\d+, "
                                                   ")?session (\\d+)\\)")
-                                       .arg(page.table));
+                                       .arg(q(page.table)));
     const auto match = named.match(check.err);
     QVERIFY2(match.hasMatch(), qPrintable(check.err));
     ++found;

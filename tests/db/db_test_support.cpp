@@ -179,6 +179,64 @@ std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int tria
   return ids;
 }
 
+OpenOptions read_only_options() {
+  OpenOptions o;
+  o.read_only = true;
+  o.record_damage = false;
+  return o;
+}
+
+bool with_plain_reader(const std::string& path, const std::function<void(QSqlDatabase&)>& use) {
+  static std::atomic<int> counter{0};
+  const QString name = QStringLiteral("egoreach-test-reader-%1").arg(counter.fetch_add(1));
+  bool opened = false;
+  {
+    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
+    c.setDatabaseName(
+        QStringLiteral("file:%1?mode=ro&immutable=1").arg(QString::fromStdString(path)));
+    opened = c.open();
+    if (opened)
+      use(c);
+    c.close();
+  }
+  QSqlDatabase::removeDatabase(name);
+  return opened;
+}
+
+std::vector<ContentPage> content_pages(const std::string& path) {
+  std::vector<ContentPage> pages;
+  with_plain_reader(path, [&](QSqlDatabase& c) {
+    QSqlQuery size(c);
+    const int page_size =
+        size.exec(QStringLiteral("PRAGMA page_size")) && size.next() ? size.value(0).toInt() : 0;
+    QSqlQuery q(c);
+    q.exec(
+        QStringLiteral("SELECT pageno, payload, name FROM dbstat WHERE name IN "
+                       "('motion_recordings', 'trials') AND pagetype = 'overflow'"));
+    while (q.next()) {
+      pages.push_back({q.value(0).toLongLong(), q.value(1).toInt(), page_size,
+                       q.value(2).toString().toStdString()});
+    }
+  });
+  return pages;
+}
+
+void damage_content(const std::string& path, const ContentPage& page, std::mt19937& rng,
+                    int max_bytes) {
+  const int length = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_bytes));
+  const int offset =
+      4 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, page.payload - length)));
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  for (int i = 0; i < length; ++i) {
+    const std::streamoff at = (page.number - 1) * page.page_size + offset + i;
+    f.seekg(at);
+    const int old = f.get();
+    f.seekp(at);
+    f.put(static_cast<char>(old ^ (1 + static_cast<int>(rng() % 255))));
+  }
+}
+
 std::string copy_with_pending_log(const std::string& source, const std::string& dest,
                                   const std::vector<std::string>& pseudonyms) {
   static std::atomic<int> counter{0};

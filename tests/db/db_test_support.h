@@ -3,11 +3,14 @@
 // database per test when EGOREACH_TEST_PGSQL names a server, and seeded principals.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
+#include <QSqlDatabase>
 #include <QTemporaryDir>
 
 #include "egoreach/db/database.h"
@@ -58,6 +61,27 @@ std::vector<std::string> folder_listing(const std::string& dir);
 // they spill into overflow pages) and a motion recording (20 joints, 90 frames). Gives the
 // trial ids.
 std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int trials);
+
+// A read-only open that keeps no damage record (the tests' own reads).
+OpenOptions read_only_options();
+
+// Runs `use` with a plain read-only QSQLITE connection to `path` that takes no lock and
+// reads no log (immutable=1): plain SQL, independent of the code under test. False when
+// the file cannot be opened.
+bool with_plain_reader(const std::string& path, const std::function<void(QSqlDatabase&)>& use);
+
+// A page holding the bytes of recordings or trial details: an overflow page of
+// motion_recordings or trials (SQLite's dbstat), its payload after the 4-byte link.
+struct ContentPage {
+  std::int64_t number = 0;  // 1-based
+  int payload = 0;          // bytes of payload on the page
+  int page_size = 0;
+  std::string table;
+};
+std::vector<ContentPage> content_pages(const std::string& path);
+// Changes 1 to `max_bytes` consecutive bytes of the page's payload, each to another value.
+void damage_content(const std::string& path, const ContentPage& page, std::mt19937& rng,
+                    int max_bytes);
 
 // Copies the SQLite database at `source` to `dest` as a process killed mid-session leaves
 // it: one patient per pseudonym, each committed in its own transaction to the write-ahead

@@ -38,13 +38,6 @@ class TestRestore : public QObject {
 
 namespace {
 
-OpenOptions reading() {
-  OpenOptions o;
-  o.read_only = true;
-  o.record_damage = false;
-  return o;
-}
-
 void make_clinic(const std::string& path, int patients, int trials) {
   auto db = Database::open(DatabaseLocation::sqlite(path));
   QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
@@ -60,7 +53,7 @@ struct Content {
 };
 Content content_of(const std::string& path) {
   Content c;
-  auto db = Database::open(DatabaseLocation::sqlite(path), reading());
+  auto db = Database::open(DatabaseLocation::sqlite(path), read_only_options());
   if (!db)
     return c;
   QSqlQuery q(db.value().connection());
@@ -323,7 +316,7 @@ void TestRestore::an_older_backup_is_migrated_into_a_new_file() {
   QCOMPARE(file_digest(backup), backup_digest);
   QCOMPARE(static_cast<int>(fs::status(target).permissions() & fs::perms::all),
            static_cast<int>(fs::perms::owner_read | fs::perms::owner_write));
-  auto db = Database::open(DatabaseLocation::sqlite(target), reading());
+  auto db = Database::open(DatabaseLocation::sqlite(target), read_only_options());
   QVERIFY(db.ok());
   QSqlQuery q(db.value().connection());
   QVERIFY(q.exec(QStringLiteral("SELECT data_sha256 FROM motion_recordings")) && q.next());
@@ -366,7 +359,7 @@ void TestRestore::a_damaged_database_is_replaced_and_its_record_moves() {
   QVERIFY(check_database(clinic).value().ok());
   QVERIFY(Database::open(DatabaseLocation::sqlite(clinic)).ok());
   // The safety copy is the damaged database as it was.
-  OpenOptions no_record = reading();
+  OpenOptions no_record = read_only_options();
   auto kept = Database::open(DatabaseLocation::sqlite(safety), no_record);
   QVERIFY(kept.ok());
   auto kept_check = check_database(kept.value());

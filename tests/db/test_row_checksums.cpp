@@ -99,11 +99,16 @@ std::map<std::int64_t, std::string> stored_with_checksum(const Database& db, con
   return out;
 }
 
-OpenOptions reading() {
-  OpenOptions o;
-  o.read_only = true;
-  o.record_damage = false;
-  return o;
+// Every stored value of `column` has the checksum of its bytes in `checksum`.
+void verify_checksums(const Database& db, const char* table, const char* column,
+                      const char* checksum) {
+  for (const auto& [id, bytes] : stored(db, table, column)) {
+    QCOMPARE(
+        scalar(db, QStringLiteral("SELECT %1 FROM %2 WHERE id = %3").arg(checksum, table).arg(id))
+            .toString()
+            .toStdString(),
+        checksum_of(bytes));
+  }
 }
 
 }  // namespace
@@ -145,20 +150,10 @@ void TestRowChecksums::commit_writes_the_checksums_of_what_is_stored() {
   const auto details = stored(db, "trials", "details");
   QCOMPARE(data.size(), std::size_t{6});
   QCOMPARE(details.size(), std::size_t{6});
-  for (const auto& [id, bytes] : data) {
-    QCOMPARE(
-        scalar(db,
-               QStringLiteral("SELECT data_sha256 FROM motion_recordings WHERE id = %1").arg(id))
-            .toString()
-            .toStdString(),
-        checksum_of(bytes));
-  }
-  for (const auto& [id, bytes] : details) {
-    QCOMPARE(scalar(db, QStringLiteral("SELECT details_sha256 FROM trials WHERE id = %1").arg(id))
-                 .toString()
-                 .toStdString(),
-             checksum_of(bytes));
-  }
+  verify_checksums(db, "motion_recordings", "data", "data_sha256");
+  verify_checksums(db, "trials", "details", "details_sha256");
+  if (QTest::currentTestFailed())
+    return;
   QVERIFY(scalar(db, QStringLiteral("SELECT details_sha256 FROM trials WHERE id = %1").arg(bare_id))
               .isNull());
   // What is read back verifies.
@@ -222,20 +217,10 @@ void TestRowChecksums::migration_7_computes_checksums_of_existing_rows() {
   // The bytes are untouched, and each has the checksum of those bytes.
   QCOMPARE(stored(db, "motion_recordings", "data"), data_before);
   QCOMPARE(stored(db, "trials", "details"), details_before);
-  for (const auto& [id, bytes] : data_before) {
-    QCOMPARE(
-        scalar(db,
-               QStringLiteral("SELECT data_sha256 FROM motion_recordings WHERE id = %1").arg(id))
-            .toString()
-            .toStdString(),
-        checksum_of(bytes));
-  }
-  for (const auto& [id, bytes] : details_before) {
-    QCOMPARE(scalar(db, QStringLiteral("SELECT details_sha256 FROM trials WHERE id = %1").arg(id))
-                 .toString()
-                 .toStdString(),
-             checksum_of(bytes));
-  }
+  verify_checksums(db, "motion_recordings", "data", "data_sha256");
+  verify_checksums(db, "trials", "details", "details_sha256");
+  if (QTest::currentTestFailed())
+    return;
   QCOMPARE(scalar(db, QStringLiteral("SELECT COUNT(*) FROM trials WHERE details IS NULL AND "
                                      "details_sha256 IS NULL"))
                .toInt(),
@@ -375,7 +360,7 @@ void TestRowChecksums::damage_found_is_recorded_until_a_clean_check() {
   QVERIFY(!refused.ok());
   QVERIFY2(refused.error().find("recorded as damaged") != std::string::npos,
            refused.error().c_str());
-  auto reader = Database::open(DatabaseLocation::sqlite(path), reading());
+  auto reader = Database::open(DatabaseLocation::sqlite(path), read_only_options());
   QVERIFY(reader.ok());
   QVERIFY(reader.value().damage_record().has_value());
   // The check appends its findings; once repaired, a clean check removes the record.
@@ -414,7 +399,7 @@ void TestRowChecksums::damaged_enumerations_are_errors_not_aborts() {
     QVERIFY(exec(db.value(), QStringLiteral("UPDATE sessions SET status = 'zzz'")));
     QVERIFY(exec(db.value(), QStringLiteral("UPDATE users SET role = 'ruler'")));
   }
-  auto db = Database::open(DatabaseLocation::sqlite(path), reading());
+  auto db = Database::open(DatabaseLocation::sqlite(path), read_only_options());
   QVERIFY(db.ok());
   auto sessions = SessionRepository(db.value()).list_for_patient(therapist(), 1);
   QVERIFY(!sessions.ok());
@@ -437,25 +422,11 @@ void TestRowChecksums::random_bytes_in_recording_and_detail_pages_are_found() {
     auto db = Database::open(DatabaseLocation::sqlite(original));
     seed_clinic(db.value(), 3, 4);
   }
-  // The overflow pages of each table (SQLite's dbstat): content bytes after the 4-byte
-  // pointer to the next page.
-  struct Page {
-    std::int64_t number;
-    int payload;
-  };
-  std::vector<Page> pages;
+  const std::vector<ContentPage> pages = content_pages(original);
   std::map<std::int64_t, std::string> data_before, details_before;
-  int page_size = 0;
   {
-    auto db = Database::open(DatabaseLocation::sqlite(original), reading());
+    auto db = Database::open(DatabaseLocation::sqlite(original), read_only_options());
     QVERIFY(db.ok());
-    QSqlQuery q(db.value().connection());
-    QVERIFY(
-        q.exec(QStringLiteral("SELECT pageno, payload FROM dbstat WHERE name IN "
-                              "('motion_recordings', 'trials') AND pagetype = 'overflow'")));
-    while (q.next())
-      pages.push_back({q.value(0).toLongLong(), q.value(1).toInt()});
-    page_size = scalar(db.value(), QStringLiteral("PRAGMA page_size")).toInt();
     data_before = stored_with_checksum(db.value(), "motion_recordings", "data", "data_sha256");
     details_before = stored_with_checksum(db.value(), "trials", "details", "details_sha256");
   }
@@ -465,23 +436,11 @@ void TestRowChecksums::random_bytes_in_recording_and_detail_pages_are_found() {
   for (int c = 0; c < 20; ++c) {
     const std::string copy = dir.filePath(QStringLiteral("copy%1.sqlite").arg(c)).toStdString();
     fs::copy_file(original, copy);
-    const Page page = pages[rng() % pages.size()];
-    const int length = 1 + static_cast<int>(rng() % 16);
-    const int offset = 4 + static_cast<int>(rng() % static_cast<unsigned>(page.payload - length));
-    {
-      std::fstream f(copy, std::ios::in | std::ios::out | std::ios::binary);
-      for (int i = 0; i < length; ++i) {
-        const std::streamoff at = (page.number - 1) * page_size + offset + i;
-        f.seekg(at);
-        const int old = f.get();
-        f.seekp(at);
-        f.put(static_cast<char>(old ^ (1 + static_cast<int>(rng() % 255))));  // always differs
-      }
-    }
+    damage_content(copy, pages[rng() % pages.size()], rng, 16);
     // The rows whose stored bytes changed, read independently with plain SQL.
     std::set<std::string> expected;
     {
-      auto db = Database::open(DatabaseLocation::sqlite(copy), reading());
+      auto db = Database::open(DatabaseLocation::sqlite(copy), read_only_options());
       QVERIFY(db.ok());
       for (const auto& [id, bytes] :
            stored_with_checksum(db.value(), "motion_recordings", "data", "data_sha256")) {
