@@ -277,6 +277,25 @@ void Database::note_damage(const std::string& finding, bool record) const {
   }
 }
 
+Status Database::connect_sqlite(const Database& db) {
+  const std::string where = db.location_.describe();
+  QSqlDatabase c =
+      QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), detail::qs(db.connection_name_));
+  c.setDatabaseName(connection_target(db.location_.sqlite_path, db.read_mode_));
+  if (db.read_only_)
+    c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
+  if (!c.open())
+    return make_error(where + ": cannot open: " + detail::str(c.lastError().text()));
+  // Read the schema before anything writes: a file that is not a database is refused
+  // untouched.
+  QSqlQuery probe(c);
+  if (!probe.exec(QStringLiteral("SELECT count(*) FROM sqlite_master")) || !probe.next()) {
+    return make_error(where +
+                      ": not a readable database: " + detail::str(probe.lastError().text()));
+  }
+  return {};
+}
+
 Result<Database> Database::open(const DatabaseLocation& location, const OpenOptions& options) {
   const std::string where = location.describe();
   const int target = options.target_version < 0 ? latest_schema_version() : options.target_version;
@@ -303,13 +322,15 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
       const bool open_here = open_files().contains(key);
       bool in_use = open_here;
       bool replayable = false;
+      bool empty = false;
       if (!open_here) {
         auto header = detail::probe_sqlite_file(path);
         if (!header)
           return make_error(header.error());
-        if (header.value().empty && !may_initialise)
+        empty = header.value().empty;
+        if (empty && !may_initialise)
           return make_error(path + ": an empty file (0 bytes), not an EgoReach database");
-        if (!header.value().empty) {
+        if (!empty) {
           // The log first: a connection would replay it into the file it opens.
           auto wal = detail::inspect_wal(path, header.value().page_size);
           if (!wal)
@@ -322,14 +343,24 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
           }
         }
       }
+      const ReadMode view = in_use       ? ReadMode::kShared
+                            : replayable ? ReadMode::kPrivateView
+                                         : ReadMode::kImmutable;
       if (options.read_only) {
-        db.read_mode_ = in_use       ? ReadMode::kShared
-                        : replayable ? ReadMode::kPrivateView
-                                     : ReadMode::kImmutable;
+        db.read_mode_ = view;
         db.file_stamp_ = stamp(path);
         db.wal_stamp_ = stamp(path + "-wal");
       } else if (Status s = check_writable(path); !s) {
         return make_error(s.error());
+      } else if (!open_here && !empty) {
+        // Whose file it is, asked on a connection that cannot write: a read-write one could
+        // replay a log or roll back a journal into a file that is not EgoReach's.
+        Database probe(location, next_connection_name(), true);
+        probe.read_mode_ = view;
+        if (Status c = connect_sqlite(probe); !c)
+          return make_error(c.error());
+        if (Status c = check_egoreach_schema(probe, may_initialise); !c)
+          return make_error(c.error());
       }
       db.damage_record_ = detail::read_damage_record(path);
       if (db.damage_record_ && !options.read_only && options.refuse_if_damaged) {
@@ -338,25 +369,14 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
                           "lists what was found)");
       }
     }
-    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-    c.setDatabaseName(connection_target(path, db.read_mode_));
-    if (options.read_only)
-      c.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI"));
-    if (!c.open())
-      return make_error(where + ": cannot open: " + detail::str(c.lastError().text()));
-    // Read the version before anything writes: a newer file is refused untouched.
-    {
-      QSqlQuery probe(c);
-      if (!probe.exec(QStringLiteral("SELECT count(*) FROM sqlite_master")) || !probe.next()) {
-        return make_error(where +
-                          ": not a readable database: " + detail::str(probe.lastError().text()));
-      }
-    }
+    if (Status s = connect_sqlite(db); !s)
+      return make_error(s.error());
     if (Status s = check_egoreach_schema(db, may_initialise); !s)
       return make_error(s.error());
     // Only once the file is known to be an EgoReach database may damage be recorded
     // beside it.
     db.records_damage_ = options.record_damage;
+    QSqlDatabase c = db.connection();
     if (!options.read_only) {
       for (const std::string& sql : db.dialect_.connection_setup(options.busy_timeout_ms)) {
         QSqlQuery q(c);

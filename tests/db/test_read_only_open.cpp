@@ -204,6 +204,31 @@ void TestReadOnlyOpen::missing_empty_and_foreign_files_are_refused() {
     QVERIFY(!Database::open(DatabaseLocation::sqlite(path)).ok());
     QVERIFY(database_digests(path) == digests);
   }
+  // Another application's database with a log of its own: asked whose it is on a
+  // connection that cannot write, so even its own log is not replayed into it.
+  const std::string theirs = dir.filePath(QStringLiteral("theirs.sqlite")).toStdString();
+  {
+    QSqlDatabase c = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("w"));
+    c.setDatabaseName(QString::fromStdString(theirs + ".live"));
+    QVERIFY(c.open());
+    QSqlQuery q(c);
+    QVERIFY(q.exec(QStringLiteral("PRAGMA journal_mode = WAL")));
+    QVERIFY(q.exec(QStringLiteral("PRAGMA wal_autocheckpoint = 0")));
+    QVERIFY(q.exec(QStringLiteral("CREATE TABLE songs (title TEXT)")));
+    QVERIFY(q.exec(QStringLiteral("INSERT INTO songs VALUES ('only in the log')")));
+    for (const char* suffix : {"", "-wal", "-shm"})
+      fs::copy_file(theirs + ".live" + suffix, theirs + suffix);
+    c.close();
+  }
+  QSqlDatabase::removeDatabase(QStringLiteral("w"));
+  QVERIFY(fs::file_size(theirs + "-wal") > 0);
+  const auto their_digests = database_digests(theirs);
+  for (const OpenOptions& options : {OpenOptions{}, existing_only(), read_only()}) {
+    auto db = Database::open(DatabaseLocation::sqlite(theirs), options);
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("not an EgoReach database") != std::string::npos, db.error().c_str());
+    QVERIFY(database_digests(theirs) == their_digests);
+  }
 }
 
 void TestReadOnlyOpen::a_foreign_log_is_refused_and_nothing_is_merged() {

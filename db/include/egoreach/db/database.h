@@ -112,6 +112,8 @@ class Database {
     std::int64_t mtime_ns = 0;
   };
   Database(DatabaseLocation location, std::string connection_name, bool read_only);
+  // Opens the QSQLITE connection for the location and read mode, and reads the schema.
+  static Status connect_sqlite(const Database& db);
   void close();
   static FileStamp stamp(const std::string& path);
 
