@@ -340,7 +340,16 @@ void TestCliDbSafety::read_commands_work_on_read_only_media() {
   const auto digests = database_digests(clinic);
   const auto logged_digests = database_digests(logged);
   const auto files = folder_listing(folder);
-  const QString bin = QStringLiteral(EGOREACH_BIN_DIR "/egoreach-cli");
+  QString bin = QStringLiteral(EGOREACH_BIN_DIR "/egoreach-cli");
+  QTemporaryDir tools;
+  if (!as_other.isEmpty()) {
+    // The build tree may be out of the other user's reach: a copy of the executable.
+    fs::permissions(tools.path().toStdString(), fs::perms(0755));
+    const QString copy = tools.filePath(QStringLiteral("egoreach-cli"));
+    QVERIFY(QFile::copy(bin, copy));
+    fs::permissions(copy.toStdString(), fs::perms(0755));
+    bin = copy;
+  }
   const std::vector<QStringList> reads = {
       {"patients", "list", "--db", q(clinic)},
       {"db", "check", "--db", q(clinic)},
