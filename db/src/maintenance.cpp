@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <thread>
 
-#include <fcntl.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -17,7 +17,7 @@
 #include <QSqlRecord>
 
 #include "damage_record.h"
-#include "egoreach/db/output_path.h"
+#include "egoreach/core/io/atomic_file.h"
 #include "egoreach/db/schema.h"
 #include "sql.h"
 
@@ -87,35 +87,23 @@ std::vector<std::string> pragma_findings(const Database& db, const std::string& 
   return rows;
 }
 
-Status flush(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const int err = errno;
-    if (fd >= 0)
-      ::close(fd);
-    return make_error(path + ": cannot flush: " + std::strerror(err));
-  }
-  ::close(fd);
-  return {};
-}
-
 // A database file and what SQLite and the session leases keep beside it.
 void remove_database_files(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal", "-sessions.lock"})
     ::unlink((path + suffix).c_str());
 }
 
-// Copies `from` into a new temporary file beside `dest` (0600) and flushes it.
-Result<std::string> copy_to_temporary(const Database& from, const std::string& dest,
-                                      const ProgressCallback& progress) {
+// Copies `from` into the temporary file of a replacement of `dest` (a new file is 0600);
+// commit() puts it in place, destroying it uncommitted removes it.
+Result<AtomicReplacement> copy_to_replacement(const Database& from, const std::string& dest,
+                                              const ProgressCallback& progress) {
   sqlite3* source = raw_handle(from);
   if (source == nullptr)
     return make_error(from.location().describe() + ": no SQLite handle");
-  const std::string tmp = temporary_path_for(dest);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  if (fd < 0)
-    return make_error("cannot write " + dest + ": " + std::strerror(errno));
-  ::close(fd);
+  auto replacement = AtomicReplacement::begin(dest);
+  if (!replacement)
+    return make_error(replacement.error());
+  const std::string tmp = replacement.value().temporary_path();
   sqlite3* to = nullptr;
   Status copied;
   if (sqlite3_open_v2(tmp.c_str(), &to, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
@@ -124,24 +112,10 @@ Result<std::string> copy_to_temporary(const Database& from, const std::string& d
     copied = copy_pages(source, to, "copy to " + dest, progress);
   }
   sqlite3_close(to);
-  if (copied)
-    copied = flush(tmp);
-  if (!copied) {
-    remove_database_files(tmp);
+  ::unlink((tmp + "-journal").c_str());
+  if (!copied)
     return make_error(copied.error());
-  }
-  return tmp;
-}
-
-// Moves a complete temporary file to `dest`: over an existing file when `replace`, else
-// only where there is none (link: never replaces).
-Status put_in_place(const std::string& tmp, const std::string& dest, bool replace) {
-  const int rc = replace ? ::rename(tmp.c_str(), dest.c_str()) : ::link(tmp.c_str(), dest.c_str());
-  if (rc != 0)
-    return make_error("cannot create " + dest + ": " + std::strerror(errno));
-  if (!replace)
-    ::unlink(tmp.c_str());
-  return {};
+  return std::move(replacement).value();
 }
 
 Result<DatabaseCounts> count_rows(const Database& db) {
@@ -260,16 +234,16 @@ Status backup_database(const std::string& source_path, const std::string& dest_p
   auto source = Database::open(DatabaseLocation::sqlite(source_path), reading());
   if (!source)
     return make_error("backup: " + source.error());
-  auto tmp = copy_to_temporary(source.value(), dest_path, progress);
-  if (!tmp)
-    return make_error("backup to " + dest_path + ": " + tmp.error());
+  auto copy_file = copy_to_replacement(source.value(), dest_path, progress);
+  if (!copy_file)
+    return make_error("backup to " + dest_path + ": " + copy_file.error());
   auto fail = [&](const std::string& message) {
-    remove_database_files(tmp.value());
     return make_error("backup to " + dest_path + ": " + message);
   };
   // Verify the copy before it may replace anything.
   {
-    auto copy = Database::open(DatabaseLocation::sqlite(tmp.value()), reading());
+    auto copy =
+        Database::open(DatabaseLocation::sqlite(copy_file.value().temporary_path()), reading());
     if (!copy)
       return fail("the copy cannot be read back: " + copy.error());
     auto report = check_database(copy.value());
@@ -284,7 +258,7 @@ Status backup_database(const std::string& source_path, const std::string& dest_p
   }
   if (Status s = source.value().check_unchanged(); !s)
     return fail(s.error());
-  if (Status s = put_in_place(tmp.value(), dest_path, true); !s)
+  if (Status s = copy_file.value().commit(); !s)
     return fail(s.error());
   return {};
 }
@@ -309,7 +283,7 @@ Result<RestoreReport> restore_database(const std::string& backup_path,
   auto source_report = check_database(source.value());
   if (!source_report)
     return make_error("refusing the backup: " + source_report.error() + unchanged);
-  const std::vector<int> known = known_schema_versions();
+  const std::vector<int> known = schema_versions();
   if (std::find(known.begin(), known.end(), source_report.value().schema_version) == known.end()) {
     return make_error("refusing the backup " + backup_path + ": unknown schema version " +
                       std::to_string(source_report.value().schema_version) + unchanged);
@@ -342,10 +316,10 @@ Result<RestoreReport> restore_database(const std::string& backup_path,
   }
 
   // The new content, complete, migrated and checked in a temporary file beside the target.
-  auto prepared = copy_to_temporary(source.value(), target_path, {});
+  auto prepared = copy_to_replacement(source.value(), target_path, {});
   if (!prepared)
     return make_error("restore into " + target_path + ": " + prepared.error() + unchanged);
-  const std::string fresh = prepared.value();
+  const std::string fresh = prepared.value().temporary_path();
   auto fail = [&](const std::string& message) {
     remove_database_files(fresh);
     return make_error("restore into " + target_path + ": " + message + unchanged);
@@ -371,20 +345,18 @@ Result<RestoreReport> restore_database(const std::string& backup_path,
     return fail(s.error());
 
   if (!current) {
-    if (Status s = put_in_place(fresh, target_path, false); !s)
+    if (Status s = prepared.value().commit(); !s)
       return fail(s.error());
     return report;
   }
 
   // Keep what is there now, then replace it in one transaction of the target.
   const std::string safety = safety_copy_path(target_path);
-  auto kept = copy_to_temporary(*current, safety, {});
+  auto kept = copy_to_replacement(*current, safety, {});
   if (!kept)
     return fail("cannot keep a safety copy: " + kept.error());
-  if (Status s = put_in_place(kept.value(), safety, false); !s) {
-    remove_database_files(kept.value());
+  if (Status s = kept.value().commit(); !s)
     return fail("cannot keep a safety copy: " + s.error());
-  }
   auto drop_safety = [&](const std::string& message) {
     remove_database_files(safety);
     return fail(message);

@@ -2,10 +2,10 @@
 
 #include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "egoreach/db/row_checksums.h"
+#include "motion_migration.h"
 #include "sql.h"
 #include "stored_checksums.h"
 
@@ -17,13 +17,24 @@ struct Migration {
   int version;
   std::vector<const char*> ddl;  // portable DDL, see Dialect::expand_ddl
   bool audit_guard = false;      // make audit_log append-only after the DDL
-  // Work on the existing rows after the DDL, in the same transaction.
+  // Converts existing rows before the migration's own transaction, in transactions of
+  // its own that each leave the database consistent, so that an interrupted conversion
+  // resumes at the next open.
+  Status (*convert)(const Database& db, const std::string& step) = nullptr;
+  // Work on the existing rows after the DDL, inside the migration's transaction.
   Status (*rows)(const Database& db, std::string_view where) = nullptr;
 };
 
+Status convert_motion_recordings(const Database& db, const std::string& step) {
+  auto report = detail::convert_legacy_recordings(db, step);
+  if (!report)
+    return make_error(report.error());
+  return {};
+}
+
 // Version 7: the checksums of whatever recordings and details exist when it runs (of the
-// bytes as stored, so whichever recording format earlier migrations left), and the
-// application id that marks the file as an EgoReach database.
+// bytes as stored, so of the format 2 recordings version 6 left), and the application id
+// that marks the file as an EgoReach database.
 Status add_row_checksums(const Database& db, std::string_view where) {
   if (Status s = detail::fill_row_checksums(db, where); !s)
     return s;
@@ -209,6 +220,19 @@ const std::vector<Migration>& migrations() {
        {
            "ALTER TABLE trials ADD COLUMN details {TEXT}",
        }},
+      // A JND the calibration's answers only bound: 'below' (the JND lies below jnd_db) or
+      // 'above'; NULL when the JND was located, and for every older row.
+      {5,
+       {
+           "ALTER TABLE calibrations ADD COLUMN jnd_censored {TEXT} "
+           "CHECK (jnd_censored IS NULL OR (jnd_censored IN ('below', 'above') AND jnd_db IS NOT "
+           "NULL))",
+           "ALTER TABLE staircase_runs ADD COLUMN jnd_censored {TEXT} "
+           "CHECK (jnd_censored IS NULL OR jnd_censored IN ('below', 'above'))",
+       }},
+      // Motion recordings in format 2 (compact, self-verifying; motion_format.h): no DDL,
+      // the rows in format 1 are converted (motion_migration.h).
+      {6, {}, false, convert_motion_recordings},
       // Checksums of the stored bytes of each recording and each trial's details (SHA-256,
       // hexadecimal; details_sha256 NULL with details), see egoreach/db/row_checksums.h.
       {7,
@@ -217,6 +241,7 @@ const std::vector<Migration>& migrations() {
            "ALTER TABLE trials ADD COLUMN details_sha256 {TEXT}",
        },
        false,
+       nullptr,
        &add_row_checksums},
   };
   return list;
@@ -278,7 +303,7 @@ int latest_schema_version() {
   return migrations().back().version;
 }
 
-std::vector<int> known_schema_versions() {
+std::vector<int> schema_versions() {
   std::vector<int> out;
   for (const Migration& m : migrations())
     out.push_back(m.version);
@@ -343,12 +368,23 @@ Status migrate(const Database& db, int target_version) {
     if (Status s = detail::run_plain(db, sql, where + ": schema version store"); !s)
       return s;
   }
-  int previous = 0;  // each migration starts from the version of the one before it
+  int previous = 0;  // the version the migration before this one reached
   for (const Migration& m : migrations()) {
     if (m.version > target_version)
       break;
-    const int from = std::exchange(previous, m.version);
     const std::string step = where + ": migration to schema version " + std::to_string(m.version);
+    const int expected = previous;
+    previous = m.version;
+    if (m.convert != nullptr) {
+      // A hint read outside a transaction: the transaction below checks again.
+      const auto current = read_version(db);
+      if (!current)
+        return make_error(step + ": " + current.error());
+      if (current.value() == expected) {
+        if (Status s = m.convert(db, step); !s)
+          return s;
+      }
+    }
     auto tx = detail::WriteTransaction::begin(db, step);
     if (!tx)
       return make_error(tx.error());
@@ -367,9 +403,9 @@ Status migrate(const Database& db, int target_version) {
     }
     if (current.value() >= m.version)
       continue;
-    if (current.value() != from) {
+    if (current.value() != expected) {
       return make_error(step + ": found version " + std::to_string(current.value()) +
-                        ", expected " + std::to_string(from));
+                        ", expected " + std::to_string(expected));
     }
     for (const char* ddl : m.ddl) {
       if (Status s = detail::run_plain(db, db.dialect().expand_ddl(ddl), step); !s)

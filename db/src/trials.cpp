@@ -148,6 +148,12 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
   if (Status s = validate_trial(trial); !s)
     return make_error(s.error());
   const std::string where = "table trials: commit";
+  // The column says what the blob says it is, so that the migration to schema version 6
+  // finds every format 1 recording.
+  const std::optional<std::uint16_t> format =
+      motion ? motion_format_version(motion->bytes) : std::nullopt;
+  if (motion && !format)
+    return make_error(where + ": field motion is not a motion recording (no EGMO header)");
   auto tx = detail::WriteTransaction::begin(db_, where);
   if (!tx)
     return make_error(tx.error());
@@ -161,34 +167,54 @@ Result<std::int64_t> TrialRepository::commit(const Principal& who, const TrialRe
     return make_error(where + ": session " + std::to_string(trial.session_id) + " is " +
                       owner.value().second + ", not active");
   }
+  // Older schemas (a database being built at an earlier version) have no checksum columns.
+  auto checksummed = detail::has_row_checksums(db_);
+  if (!checksummed)
+    return make_error(checksummed.error());
+  std::vector<QVariant> binds = {
+      QVariant(static_cast<qlonglong>(trial.session_id)),
+      QVariant(trial.trial_index),
+      QVariant(static_cast<qlonglong>(trial.started_at_ms)),
+      QVariant(static_cast<qlonglong>(trial.ended_at_ms)),
+      QVariant(trial.target_pos_world_m.x),
+      QVariant(trial.target_pos_world_m.y),
+      QVariant(trial.target_pos_world_m.z),
+      QVariant(trial.gain_db),
+      QVariant(trial.success ? 1 : 0),
+      detail::opt(trial.movement_time_s),
+      detail::opt(trial.peak_speed_m_s),
+      detail::opt(trial.path_length_ratio),
+      detail::opt(trial.sparc),
+      detail::opt(trial.ldlj),
+      trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int(),
+      detail::opt(trial.details_json)};
+  if (checksummed.value())
+    binds.push_back(detail::checksum_value(trial.details_json));
   auto id = detail::insert_returning_id(
       db_,
-      "INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, target_x_m, "
-      "target_y_m, target_z_m, gain_db, success, movement_time_s, peak_speed_m_s, "
-      "path_length_ratio, sparc, ldlj, detected, details, details_sha256) VALUES (?, ?, ?, ?, ?, "
-      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-      {QVariant(static_cast<qlonglong>(trial.session_id)), QVariant(trial.trial_index),
-       QVariant(static_cast<qlonglong>(trial.started_at_ms)),
-       QVariant(static_cast<qlonglong>(trial.ended_at_ms)), QVariant(trial.target_pos_world_m.x),
-       QVariant(trial.target_pos_world_m.y), QVariant(trial.target_pos_world_m.z),
-       QVariant(trial.gain_db), QVariant(trial.success ? 1 : 0), detail::opt(trial.movement_time_s),
-       detail::opt(trial.peak_speed_m_s), detail::opt(trial.path_length_ratio),
-       detail::opt(trial.sparc), detail::opt(trial.ldlj),
-       trial.detected ? QVariant(*trial.detected ? 1 : 0) : detail::null_int(),
-       detail::opt(trial.details_json), detail::checksum_value(trial.details_json)},
-      where);
+      std::string("INSERT INTO trials (session_id, trial_index, started_at_ms, ended_at_ms, "
+                  "target_x_m, target_y_m, target_z_m, gain_db, success, movement_time_s, "
+                  "peak_speed_m_s, path_length_ratio, sparc, ldlj, detected, details") +
+          (checksummed.value() ? ", details_sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                                 "?, ?, ?, ?, ?)"
+                               : ") VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+      binds, where);
   if (!id)
     return make_error(id.error());
   if (motion) {
     const QByteArray data(motion->bytes.data(), static_cast<qsizetype>(motion->bytes.size()));
-    auto m = detail::run(
-        db_,
-        "INSERT INTO motion_recordings (trial_id, format_version, joint_count, "
-        "frame_count, data, data_sha256) VALUES (?, ?, ?, ?, ?, ?)",
-        {QVariant(static_cast<qlonglong>(id.value())),
-         QVariant(static_cast<int>(kMotionFormatVersion)), QVariant(motion->joint_count),
-         QVariant(motion->frame_count), QVariant(data), detail::checksum_value(data)},
-        "table motion_recordings: commit");
+    std::vector<QVariant> values = {QVariant(static_cast<qlonglong>(id.value())),
+                                    QVariant(static_cast<int>(format.value_or(0))),
+                                    QVariant(motion->joint_count), QVariant(motion->frame_count),
+                                    QVariant(data)};
+    if (checksummed.value())
+      values.push_back(detail::checksum_value(data));
+    auto m = detail::run(db_,
+                         std::string("INSERT INTO motion_recordings (trial_id, format_version, "
+                                     "joint_count, frame_count, data") +
+                             (checksummed.value() ? ", data_sha256) VALUES (?, ?, ?, ?, ?, ?)"
+                                                  : ") VALUES (?, ?, ?, ?, ?)"),
+                         values, "table motion_recordings: commit");
     if (!m)
       return make_error(m.error());
   }

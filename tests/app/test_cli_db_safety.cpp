@@ -274,7 +274,7 @@ void TestCliDbSafety::damaged_copies_are_found_and_refuse_writes() {
     if (p.table == "trials")
       detail_pages.push_back(p);
   }
-  QVERIFY(pages.size() > 1000 && !detail_pages.empty());
+  QVERIFY(pages.size() > 100 && !detail_pages.empty());
   std::mt19937 rng(7);
   int found = 0;
   const int copies = 20;

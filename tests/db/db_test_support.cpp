@@ -157,15 +157,21 @@ std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int tria
       t.gain_db = 1.5;
       t.success = k % 2 == 0;
       std::string details = "{\"patient\": " + std::to_string(p) + ", \"samples\": [";
-      for (int i = 0; i < 400; ++i)
+      for (int i = 0; i < 1000; ++i)
         details += (i > 0 ? ", " : "") + std::to_string(k * 1000 + i) + ".125";
       t.details_json = details + "]}";
+      // Positions that do not repeat (a linear congruential sequence), so that even a
+      // compressed recording spans pages.
+      std::uint32_t x = static_cast<std::uint32_t>(1 + p * 1000 + k);
       MotionEncoder encoder(20);
       std::vector<JointSample> joints(20);
       for (int f = 0; f < 90; ++f) {
-        for (int j = 0; j < 20; ++j)
-          joints[static_cast<std::size_t>(j)].position_world_m = {
-              0.01f * static_cast<float>(j), 0.001f * static_cast<float>(f), 0.5f};
+        for (JointSample& joint : joints) {
+          for (int axis = 0; axis < 3; ++axis) {
+            x = x * 1664525u + 1013904223u;
+            joint.position_world_m[axis] = static_cast<float>(x >> 8) / 16777216.0f;
+          }
+        }
         encoder.add(f / 90.0, joints);
       }
       MotionBlob blob;

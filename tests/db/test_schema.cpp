@@ -139,7 +139,12 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
     QVERIFY(fresh.ok());
     fresh_schema = schema_of(fresh.value());
   }
-  for (int from = 0; from < latest_schema_version(); ++from) {
+  std::vector<int> earlier{0};
+  for (int v : schema_versions()) {
+    if (v < latest_schema_version())
+      earlier.push_back(v);
+  }
+  for (int from : earlier) {
     const std::string path = temp_path(dir, ("from" + std::to_string(from) + ".sqlite").c_str());
     {
       OpenOptions old;
@@ -167,6 +172,11 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
         QVERIFY(q.exec(QStringLiteral(
             "INSERT INTO staircase_runs (patient_id, method, jnd_db, trial_count, levels, "
             "created_at_ms) VALUES (1, 'updown', 4.5, 0, '', 7)")));
+        // A calibration as versions 2 to 4 stored it: no censoring flag before version 5.
+        QVERIFY(q.exec(
+            QStringLiteral("INSERT INTO calibrations (patient_id, created_at_ms, shoulder_width_m, "
+                           "left_arm_length_m, right_arm_length_m, eye_height_m, jnd_db) VALUES "
+                           "(1, 8, 0.4, 0.6, 0.6, 1.5, 3.25)")));
       }
     }
     auto db = Database::open(DatabaseLocation::sqlite(path));
@@ -197,6 +207,12 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
     if (from >= 2) {
       QCOMPARE(scalar(db.value(), QStringLiteral("SELECT jnd_db FROM staircase_runs")).toDouble(),
                4.5);
+      // Older JNDs were located ones: their flag is NULL.
+      QVERIFY(
+          scalar(db.value(), QStringLiteral("SELECT jnd_censored FROM staircase_runs")).isNull());
+      QVERIFY(scalar(db.value(), QStringLiteral("SELECT jnd_censored FROM calibrations")).isNull());
+      QCOMPARE(scalar(db.value(), QStringLiteral("SELECT jnd_db FROM calibrations")).toDouble(),
+               3.25);
     }
   }
 }

@@ -1,10 +1,14 @@
 // Bodies built from the two real calibrations of ../shared/mocap and from proportions.
 #include <QtTest>
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
+#include "../support/distance_reference.h"
 #include "../support/mocap_fixtures.h"
 #include "egoreach/core/body/body_state.h"
+#include "egoreach/core/simulation/default_humanoid.h"
 
 using namespace egoreach;
 using namespace egoreach::test;
@@ -15,8 +19,10 @@ class TestBodyModel : public QObject {
   void parses_joint_relative_calibration();
   void parses_world_calibration();
   void malformed_calibrations_name_the_line();
+  void calibration_values_are_bounded();
   void calibrated_source_body_is_plausible();
   void triangles_face_outwards();
+  void the_depth_cap_stays_inside_the_body();
   void proportions_body_is_close_to_the_calibration();
   void effectors_skip_their_own_limb();
   void surface_state_matches_the_full_state();
@@ -89,6 +95,63 @@ void TestBodyModel::malformed_calibrations_name_the_line() {
   QVERIFY(!parse_body_calibration(negative, "n.csv").ok());
 }
 
+// Numbers beyond 1e5 (1 km in centimetres), positions beyond 1 km, radii beyond 1 m, and
+// files or lines beyond their size limits are refused with the file and line.
+void TestBodyModel::calibration_values_are_bounded() {
+  auto lines = [](const char* point, const char* radius, const char* extra = nullptr) {
+    std::string text;
+    for (int i = 0; i < kLandmarkCount; ++i)
+      text += std::string(landmarks()[i].kind == LandmarkKind::kLimbRadius ? radius : point) + "\n";
+    return extra ? text + extra + "\n" : text;
+  };
+  // Metres: 1000 m is the largest position, 1 m the largest radius.
+  auto edge = parse_body_calibration(lines("1000, -1000, 0", "1"), "edge.csv", LengthUnit::kMetres);
+  QVERIFY2(edge.ok(), edge.ok() ? "" : edge.error().c_str());
+  QCOMPARE(edge.value().positions_m[0].x, 1000.0f);
+  QCOMPARE(edge.value().radii_m[6], 1.0f);
+  auto far = parse_body_calibration(lines("1000.5, 0, 0", "0.04"), "far.csv", LengthUnit::kMetres);
+  QVERIFY(!far.ok());
+  QVERIFY2(far.error().rfind("far.csv:1: chestRight is beyond 1 km", 0) == 0, far.error().c_str());
+  auto fat = parse_body_calibration(lines("0.1, 1, 0", "1.5"), "fat.csv", LengthUnit::kMetres);
+  QVERIFY(!fat.ok());
+  QVERIFY2(fat.error().rfind("fat.csv:7: radius of thighRight must be from 1 mm to 1 m", 0) == 0,
+           fat.error().c_str());
+  // Positive, but nothing a float can tell from zero: refused like zero.
+  QVERIFY(
+      parse_body_calibration(lines("0.1, 1, 0", "0.001"), "thin.csv", LengthUnit::kMetres).ok());
+  QVERIFY(!parse_body_calibration(lines("0.1, 1, 0", "1e-320"), "thin.csv").ok());
+  QVERIFY(
+      !parse_body_calibration(lines("0.1, 1, 0", "0.0009"), "thin.csv", LengthUnit::kMetres).ok());
+  // Centimetres: 1e5 cm is 1 km; anything larger is refused as a number.
+  QVERIFY(parse_body_calibration(lines("100000, 0, 0", "4"), "cm.csv").ok());
+  auto huge = parse_body_calibration(lines("1e308, 0, 0", "4"), "huge.csv");
+  QVERIFY(!huge.ok());
+  QCOMPARE(huge.error(), std::string("huge.csv:1: '1e308' is beyond 1e5 (1 km in centimetres)"));
+  auto hips = parse_body_calibration(lines("0.1, 1, 0", "0.04", "0, 2000, 0"), "hips.csv",
+                                     LengthUnit::kMetres);
+  QVERIFY(!hips.ok());
+  QVERIFY2(hips.error().rfind("hips.csv:32: the hips position is beyond 1 km", 0) == 0,
+           hips.error().c_str());
+  for (const char* bad : {"inf", "nan", "1e400", "0x10"}) {
+    auto r = parse_body_calibration(lines(bad, "0.04"), "bad.csv");
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error().rfind("bad.csv:1: '", 0) == 0, r.error().c_str());
+  }
+  // A 33rd line, a line of 5000 bytes, /dev/zero.
+  auto extra = parse_body_calibration(lines("0.1, 1, 0", "0.04", "0, 1, 0\n0, 1, 0"), "x.csv");
+  QVERIFY(!extra.ok());
+  QVERIFY2(extra.error().rfind("x.csv:33: expected 31 landmark lines", 0) == 0,
+           extra.error().c_str());
+  auto wide =
+      parse_body_calibration(lines("0.1, 1, 0", "0.04", std::string(5000, '1').c_str()), "w.csv");
+  QVERIFY(!wide.ok());
+  QCOMPARE(wide.error(), std::string("w.csv:32: line longer than 4 KiB (the limit for a body "
+                                     "calibration)"));
+  auto zero = read_body_calibration_file("/dev/zero");
+  QVERIFY(!zero.ok());
+  QVERIFY2(zero.error().rfind("/dev/zero:1: line longer than 4 KiB", 0) == 0, zero.error().c_str());
+}
+
 void TestBodyModel::calibrated_source_body_is_plausible() {
   EGOREACH_REQUIRE_MOCAP();
   const BvhMotion motion = load_motion("source_animation-boca.bvh");
@@ -128,6 +191,115 @@ void TestBodyModel::triangles_face_outwards() {
     ++checked;
   }
   QVERIFY(checked >= 4);
+}
+
+namespace {
+
+// Where the ray from `origin` along `direction` first crosses triangle (a, b, c), or
+// infinity: its plane's crossing, inside the triangle by its barycentric weights.
+double ray_hit_m(glm::dvec3 origin, glm::dvec3 direction, glm::dvec3 a, glm::dvec3 b,
+                 glm::dvec3 c) {
+  const Triangle triangle{a, b, c};
+  const glm::dvec3 normal = glm::cross(b - a, c - a);
+  const double along = glm::dot(normal, direction);
+  if (std::abs(along) < 1e-14 * glm::length(normal))
+    return INFINITY;
+  const double distance = glm::dot(normal, a - origin) / along;
+  const auto weights = projection_weights(triangle, origin + distance * direction);
+  if (!weights || distance <= 1e-9 || weights->x < 0.0 || weights->y < 0.0 || weights->z < 0.0)
+    return INFINITY;
+  return distance;
+}
+
+// For every sampled point of every face: how far the body goes straight inwards (to the
+// next triangle a ray meets) against the inside depth interpolated there: the smallest
+// slack (thickness - inside depth), and how many samples allow 5 cm.
+struct DepthCheck {
+  double smallest_slack_m = INFINITY;
+  int samples = 0, deep_samples = 0;
+};
+DepthCheck check_inside_depths(const BodyModel& body, const BodyState& state,
+                               bool front_and_head_only = false) {
+  DepthCheck check;
+  constexpr int kGrid = 31;  // not the builder's grid
+  for (std::size_t t = 0; t < body.triangles.size(); ++t) {
+    const auto& idx = body.triangles[t].points;
+    const auto at_the_back = [&](int p) { return body.points[p].name.rfind("loin", 0) == 0; };
+    if (front_and_head_only && std::any_of(idx.begin(), idx.end(), at_the_back))
+      continue;
+    const glm::dvec3 a = state.point_pos_world_m[idx[0]];
+    const glm::dvec3 b = state.point_pos_world_m[idx[1]];
+    const glm::dvec3 c = state.point_pos_world_m[idx[2]];
+    const glm::dvec3 inwards = -glm::normalize(glm::cross(b - a, c - a));
+    const auto& depth = body.triangles[t].inside_depth_m;
+    for (int i = 0; i <= kGrid; ++i) {
+      for (int j = 0; i + j <= kGrid; ++j) {
+        // Off the edges by a hair: a ray from an edge starts on the neighbour.
+        const glm::dvec3 w = 0.999 * glm::dvec3(1.0 - (i + j) / double(kGrid), i / double(kGrid),
+                                                j / double(kGrid)) +
+                             0.001 / 3.0;
+        const glm::dvec3 origin = w.x * a + w.y * b + w.z * c;
+        double thickness = INFINITY;
+        for (std::size_t o = 0; o < body.triangles.size(); ++o) {
+          if (o == t)
+            continue;
+          const auto& other = body.triangles[o].points;
+          thickness =
+              std::min(thickness, ray_hit_m(origin, inwards, state.point_pos_world_m[other[0]],
+                                            state.point_pos_world_m[other[1]],
+                                            state.point_pos_world_m[other[2]]));
+        }
+        const double inside = w.x * depth[0] + w.y * depth[1] + w.z * depth[2];
+        check.smallest_slack_m = std::min(check.smallest_slack_m, thickness - inside);
+        ++check.samples;
+        check.deep_samples += inside >= 0.05 ? 1 : 0;
+      }
+    }
+  }
+  return check;
+}
+
+}  // namespace
+
+void TestBodyModel::the_depth_cap_stays_inside_the_body() {
+  // A point beneath a trunk or head triangle counts as inside the body down to the
+  // triangle's inside depth (triangle_batch.h): below every point of every face the body
+  // must be at least that thick, or a hand just behind the back (under the jaw) would be
+  // inside the chest (face). In the pose the body was built in, for every face; in the
+  // recording's other poses, for the head (rigid) and the front of the trunk, where the
+  // games' targets are (the crude trunk's back, whose points follow three different spine
+  // joints, folds over itself at the lower back when the performer leans forward: there a
+  // point just behind the back can count as inside, docs/architecture.md). The builder
+  // samples its faces on another grid: between samples, within 1 mm. And the thick parts
+  // must allow the 5 cm penetrations a crude body meets.
+  const Skeleton skeleton = simulation::make_default_humanoid(1.7f);
+  const Pose seated = simulation::make_seated_pose(skeleton);
+  std::vector<RigidTransform> global(skeleton.joint_count());
+  compute_global_transforms(skeleton, seated, global);
+  auto proportions = build_body_from_proportions(skeleton, seated);
+  QVERIFY(proportions.ok());
+  BodyState state(proportions.value());
+  state.update(proportions.value(), global);
+  const DepthCheck seated_check = check_inside_depths(proportions.value(), state);
+  qInfo("default body: smallest slack %.4f m, %d of %d samples allow 5 cm",
+        seated_check.smallest_slack_m, seated_check.deep_samples, seated_check.samples);
+  QVERIFY(seated_check.smallest_slack_m >= -1e-3);
+  QVERIFY(seated_check.deep_samples > seated_check.samples / 4);
+  if (!mocap_available())
+    return;
+  const BvhMotion motion = load_motion("source_animation-boca.bvh");
+  const BodyModel calibrated = load_calibrated_body(motion, "source_surface.csv");
+  BodyState calibrated_state(calibrated);
+  double smallest_slack_m = INFINITY;
+  for (int f = 0; f < motion.frame_count; f += 79) {
+    calibrated_state.update(calibrated, global_transforms_at(motion, f));
+    const DepthCheck check = check_inside_depths(calibrated, calibrated_state, f > 0);
+    QVERIFY2(check.smallest_slack_m >= -1e-3,
+             qPrintable(QString("frame %1: %2 m").arg(f).arg(check.smallest_slack_m)));
+    QVERIFY(check.deep_samples > check.samples / 4);
+    smallest_slack_m = std::min(smallest_slack_m, check.smallest_slack_m);
+  }
+  qInfo("calibrated performer, 12 poses: smallest slack %.4f m", smallest_slack_m);
 }
 
 void TestBodyModel::proportions_body_is_close_to_the_calibration() {

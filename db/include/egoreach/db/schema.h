@@ -7,6 +7,9 @@
 //   2  calibrations (body dimensions, JND), staircase runs, motion recordings
 //   3  questionnaire responses (answers, scores), clinical assessments, patient height
 //   4  trial details (JSON: targets, every reach's real and displayed metrics, their rules)
+//   5  censored JNDs: calibrations.jnd_censored and staircase_runs.jnd_censored
+//   6  motion recordings converted to format 2 (compact, self-verifying), in batches of
+//      their own before the version's transaction (an interrupted conversion resumes)
 //   7  checksums of each motion recording and each trial's details (row_checksums.h);
 //      the SQLite application id
 
@@ -22,8 +25,8 @@ namespace egoreach::db {
 inline constexpr std::int32_t kApplicationId = 0x45675265;
 
 int latest_schema_version();
-// Every version a migration leads to, in order.
-std::vector<int> known_schema_versions();
+// Every version a migration reaches, in order (1, 2, ...).
+std::vector<int> schema_versions();
 
 // Ok when `db` holds an EgoReach database of a version this build knows (every table its
 // migrations create is there; from version 7 on SQLite, the application id), or, when
