@@ -10,7 +10,10 @@
 //   5  censored JNDs: calibrations.jnd_censored and staircase_runs.jnd_censored
 //   6  motion recordings converted to format 2 (compact, self-verifying), in batches of
 //      their own before the version's transaction (an interrupted conversion resumes)
+//   7  checksums of each motion recording and each trial's details (row_checksums.h);
+//      the SQLite application id
 
+#include <cstdint>
 #include <vector>
 
 #include "egoreach/core/result.h"
@@ -18,9 +21,18 @@
 
 namespace egoreach::db {
 
+// PRAGMA application_id of an EgoReach SQLite file from version 7 on ("EgRe").
+inline constexpr std::int32_t kApplicationId = 0x45675265;
+
 int latest_schema_version();
 // Every version a migration reaches, in order (1, 2, ...).
 std::vector<int> schema_versions();
+
+// Ok when `db` holds an EgoReach database of a version this build knows (every table its
+// migrations create is there; from version 7 on SQLite, the application id), or, when
+// `allow_empty`, no tables at all (a database to initialise). The error names the
+// database and what is wrong: newer, empty, not EgoReach's.
+Status check_egoreach_schema(const Database& db, bool allow_empty);
 
 // Migrates from the current version up to `target_version` (<= latest). A database
 // whose version is above latest_schema_version() is refused: it comes from a newer build.
