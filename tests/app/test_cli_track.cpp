@@ -5,6 +5,7 @@
 // without the fixtures; bad options and inputs are clear errors that write nothing.
 #include <QtTest>
 
+#include <QFileInfo>
 #include <QTemporaryDir>
 
 #include <glm/geometric.hpp>
@@ -199,6 +200,14 @@ void TestCliTrack::bad_input_is_a_clear_error_and_writes_nothing() {
   QVERIFY(write_bvh_file(pointing.toStdString(), motion));
   QCOMPARE(refused({"--in", pointing, "--out", out}, "frame 0: the reference pose's left forearm"),
            QString());
+  // The output is the input (also through another path): refused, the recording kept.
+  const std::string recording = file_content(in.toStdString());
+  const QString again = QFileInfo(in).absolutePath() + "/./" + QFileInfo(in).fileName();
+  for (const QString& same : {in, again}) {
+    const CliRun over = run_cli({"track", "--in", in, "--out", same});
+    QVERIFY2(over.code > 0 && over.err.contains("is the input file"), qPrintable(over.err));
+    QVERIFY(file_content(in.toStdString()) == recording);
+  }
   // The output is a folder: refused, nothing written in it.
   const QString folder = tmp("folder.bvh");
   QVERIFY(QDir().mkdir(folder));

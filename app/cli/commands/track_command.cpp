@@ -5,7 +5,9 @@
 // errors against the input as JSON.
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
+#include <system_error>
 
 #include "cli/commands/commands.h"
 #include "cli/commands/motion_options.h"
@@ -84,6 +86,10 @@ int run_track_command(const std::vector<std::string>& raw_args) {
   const auto out_path = args.value("out");
   if (!in_path || !out_path)
     return fail("--in IN.bvh and --out OUT.bvh are required");
+  // The reconstruction must never replace the recording it is measured against.
+  std::error_code same_error;
+  if (std::filesystem::equivalent(*in_path, *out_path, same_error))
+    return fail("--out " + *out_path + " is the input file: write the reconstruction elsewhere");
   auto trackers = trackers_from_options(args);
   if (!trackers)
     return fail(trackers.error());
