@@ -137,7 +137,7 @@ void TestHeadsetReplay::a_differently_held_controller_moves_the_wrist_by_the_dif
   // The patient holds the controller 1 cm deeper in the hand and turned 10 degrees about the
   // palm's normal; the solver assumes the calibrated (nominal) mount. The wrist the solver
   // infers is then off by the same rigid offset in every frame:
-  // |(grip_true * grip_nominal^-1).translation|, and the targets still hold.
+  // |(grip_true * grip_nominal^-1).translation|; the elbow stays within a bound.
   const BvhMotion motion = test::load_motion("source_animation-boca.bvh");
   const Pose calibration = motion.pose_at(0);
   HeadsetOptions held;
@@ -189,9 +189,9 @@ void TestHeadsetReplay::a_differently_held_controller_moves_the_wrist_by_the_dif
       double(expected_m[kLeft]), double(expected_m[kRight]), elbow_mean_m);
   QVERIFY(expected_m[kLeft] > 0.01f && expected_m[kLeft] < 0.025f);
   // The swivel rule reads the forearm from the hand's orientation, so a controller turned in
-  // the palm turns the forearm with it: 10 degrees cost about 4 cm of elbow (1.5 cm with the
-  // calibrated mount). Bounded, not the target: measuring that angle needs a posture that
-  // shows the forearm.
+  // the palm turns the forearm with it: 10 degrees bring the elbow's mean error from 1.5 cm
+  // (the calibrated mount) to about 5 cm. Bounded, not the target: measuring that angle needs a
+  // posture that shows the forearm.
   QVERIFY(elbow_mean_m <= 0.08);
 }
 
