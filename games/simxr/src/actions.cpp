@@ -1,0 +1,688 @@
+#include "actions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string_view>
+
+#include "api.h"
+#include "entry_points.h"
+#include "interaction_profiles.h"
+#include "session.h"
+#include "spaces.h"
+
+namespace egoreach::simxr {
+
+float component_value(const DeviceSample& sample, int hand, const std::string& subpath) {
+  const bool select =
+      subpath.starts_with("/input/select/") || subpath.starts_with("/input/trigger/");
+  return select && sample.select[static_cast<std::size_t>(hand)] ? 1.0f : 0.0f;
+}
+
+namespace api {
+namespace {
+
+constexpr std::string_view kProfilePreference[] = {
+    "/interaction_profiles/oculus/touch_controller",
+    "/interaction_profiles/valve/index_controller",
+    "/interaction_profiles/htc/vive_controller",
+    "/interaction_profiles/microsoft/motion_controller",
+    "/interaction_profiles/khr/simple_controller",
+    "/interaction_profiles/oculus/go_controller",
+    "/interaction_profiles/google/daydream_controller",
+};
+
+constexpr std::string_view kTopLevelPaths[] = {"/user/hand/left", "/user/hand/right", "/user/head",
+                                               "/user/gamepad", "/user/treadmill"};
+
+// A name of [a-z0-9-_.], non-empty and nul-terminated within its array.
+template <std::size_t N>
+bool is_valid_name(const char (&name)[N]) {
+  if (std::memchr(name, '\0', N) == nullptr || name[0] == '\0')
+    return false;
+  for (const char* c = name; *c != '\0'; ++c)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '-' || *c == '_' ||
+          *c == '.'))
+      return false;
+  return true;
+}
+
+template <std::size_t N>
+bool is_valid_localized_name(const char (&name)[N]) {
+  return std::memchr(name, '\0', N) != nullptr && name[0] != '\0';
+}
+
+bool is_action_type(XrActionType type) {
+  return type == XR_ACTION_TYPE_BOOLEAN_INPUT || type == XR_ACTION_TYPE_FLOAT_INPUT ||
+         type == XR_ACTION_TYPE_VECTOR2F_INPUT || type == XR_ACTION_TYPE_POSE_INPUT ||
+         type == XR_ACTION_TYPE_VIBRATION_OUTPUT;
+}
+
+bool is_attached_to(const ActionData& action, std::uint64_t session) {
+  const ActionSet* set = runtime().action_sets.find(action.set);
+  return set != nullptr && std::find(set->attached_to.begin(), set->attached_to.end(), session) !=
+                               set->attached_to.end();
+}
+
+// The hands a query with `subaction` reads (both for XR_NULL_PATH), or an error code.
+XrResult query_hands(const char* function, const ActionData& action, XrPath subaction, int hands[2],
+                     int* count) {
+  if (subaction == XR_NULL_PATH) {
+    hands[0] = 0;
+    hands[1] = 1;
+    *count = 2;
+    return XR_SUCCESS;
+  }
+  const Instance& instance = *runtime().instance;
+  if (instance.paths.find(subaction) == nullptr)
+    return fail(XR_ERROR_PATH_INVALID, function, "unknown subaction path");
+  if (std::find(action.subaction_paths.begin(), action.subaction_paths.end(), subaction) ==
+      action.subaction_paths.end())
+    return fail(XR_ERROR_PATH_UNSUPPORTED, function,
+                "the subaction path is not one of action '" + action.name + "'");
+  const int hand = hand_index(instance, subaction);
+  *count = hand >= 0 ? 1 : 0;
+  hands[0] = hand;
+  return XR_SUCCESS;
+}
+
+// The action of an XrActionStateGetInfo / XrHapticActionInfo, attached to the session and of
+// the type wanted.
+XrResult find_attached_action(const char* function, std::uint64_t session, XrAction handle,
+                              bool (*type_ok)(XrActionType), ActionData** out) {
+  Action* action = runtime().actions.find(raw(handle));
+  if (action == nullptr)
+    return fail(XR_ERROR_HANDLE_INVALID, function, "unknown action");
+  if (!is_attached_to(*action->data, session))
+    return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, function,
+                "the action set of '" + action->data->name + "' is not attached to the session");
+  if (!type_ok(action->data->type))
+    return fail(XR_ERROR_ACTION_TYPE_MISMATCH, function,
+                "action '" + action->data->name + "' is of another type");
+  *out = action->data.get();
+  return XR_SUCCESS;
+}
+
+// The combined state of the hands asked for.
+ActionData::State combined(const ActionData& action, const int hands[2], int count) {
+  ActionData::State result;
+  for (int i = 0; i < count; ++i) {
+    const ActionData::State& s = action.state[static_cast<std::size_t>(hands[i])];
+    if (!s.active)
+      continue;
+    if (!result.active || std::fabs(s.value) > std::fabs(result.value)) {
+      const bool boolean = result.boolean || s.boolean;
+      result = s;
+      result.boolean = boolean;
+    }
+    result.boolean = result.boolean || s.boolean;
+    result.active = true;
+  }
+  return result;
+}
+
+template <typename Info>
+XrResult prepare_state(const char* function, XrSession session, const Info* info,
+                       XrStructureType info_type, bool (*type_ok)(XrActionType),
+                       ActionData::State* state) {
+  Session* s = nullptr;
+  if (const XrResult r = find_session(function, session, &s); XR_FAILED(r))
+    return r;
+  if (!has_type(info, info_type))
+    return fail(XR_ERROR_VALIDATION_FAILURE, function, "not an XrActionStateGetInfo");
+  ActionData* action = nullptr;
+  if (const XrResult r =
+          find_attached_action(function, raw(session), info->action, type_ok, &action);
+      XR_FAILED(r))
+    return r;
+  int hands[2] = {-1, -1}, count = 0;
+  if (const XrResult r = query_hands(function, *action, info->subactionPath, hands, &count);
+      XR_FAILED(r))
+    return r;
+  *state = combined(*action, hands, count);
+  return XR_SUCCESS;
+}
+
+std::string component_label(std::string_view subpath) {
+  // "/input/trigger/value" -> "trigger value"
+  std::string label;
+  for (char c : subpath.substr(subpath.find('/', 1) + 1))
+    label += c == '/' || c == '_' ? ' ' : c;
+  return label;
+}
+
+}  // namespace
+
+XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info,
+                           XrActionSet* set) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    if (find_instance(instance) == nullptr)
+      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+    if (!has_type(info, XR_TYPE_ACTION_SET_CREATE_INFO) || set == nullptr)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionSetCreateInfo");
+    if (!is_valid_name(info->actionSetName))
+      return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionSetName is not [a-z0-9-_.]+");
+    if (!is_valid_localized_name(info->localizedActionSetName))
+      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, __func__, "empty localizedActionSetName");
+    for (const std::uint64_t handle : rt.action_sets.handles()) {
+      const ActionSet& other = *rt.action_sets.find(handle);
+      if (other.name == info->actionSetName)
+        return fail(XR_ERROR_NAME_DUPLICATED, __func__,
+                    "an action set named '" + other.name + "' exists");
+      if (other.localized_name == info->localizedActionSetName)
+        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, __func__,
+                    "an action set localized '" + other.localized_name + "' exists");
+    }
+    auto created = std::make_unique<ActionSet>();
+    created->name = info->actionSetName;
+    created->localized_name = info->localizedActionSetName;
+    created->priority = info->priority;
+    *set = as_handle<XrActionSet>(rt.action_sets.insert(std::move(created)));
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrDestroyActionSet(XrActionSet set) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    if (rt.action_sets.find(raw(set)) == nullptr)
+      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+    // Its actions go with it; their data stays with the action spaces that use it.
+    rt.actions.erase_if([&](const Action& action) { return action.data->set == raw(set); });
+    rt.action_sets.erase(raw(set));
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrAction* action) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    ActionSet* parent = rt.action_sets.find(raw(set));
+    if (parent == nullptr)
+      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+    if (!has_type(info, XR_TYPE_ACTION_CREATE_INFO) || action == nullptr)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionCreateInfo");
+    if (!parent->attached_to.empty())
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+                  "action set '" + parent->name + "' is attached");
+    if (!is_valid_name(info->actionName))
+      return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionName is not [a-z0-9-_.]+");
+    if (!is_valid_localized_name(info->localizedActionName))
+      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, __func__, "empty localizedActionName");
+    if (!is_action_type(info->actionType))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown action type");
+    if (info->countSubactionPaths > 0 && info->subactionPaths == nullptr)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null subactionPaths");
+    std::vector<XrPath> subactions;
+    for (std::uint32_t i = 0; i < info->countSubactionPaths; ++i) {
+      const XrPath path = info->subactionPaths[i];
+      const std::string* text = rt.instance->paths.find(path);
+      if (text == nullptr)
+        return fail(XR_ERROR_PATH_INVALID, __func__, "unknown subaction path");
+      if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *text) ==
+              std::end(kTopLevelPaths) ||
+          std::find(subactions.begin(), subactions.end(), path) != subactions.end())
+        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+                    "subaction path " + *text + " is not a top-level user path, or repeated");
+      subactions.push_back(path);
+    }
+    for (const auto& other : parent->actions) {
+      if (other->name == info->actionName)
+        return fail(XR_ERROR_NAME_DUPLICATED, __func__,
+                    "an action named '" + other->name + "' exists");
+      if (other->localized_name == info->localizedActionName)
+        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, __func__,
+                    "an action localized '" + other->localized_name + "' exists");
+    }
+    auto data = std::make_shared<ActionData>();
+    data->set = raw(set);
+    data->name = info->actionName;
+    data->localized_name = info->localizedActionName;
+    data->type = info->actionType;
+    data->subaction_paths = std::move(subactions);
+    parent->actions.push_back(data);
+    auto created = std::make_unique<Action>();
+    created->data = std::move(data);
+    *action = as_handle<XrAction>(rt.actions.insert(std::move(created)));
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrDestroyAction(XrAction action) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    Action* found = rt.actions.find(raw(action));
+    if (found == nullptr)
+      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action");
+    rt.actions.erase(raw(action));  // the set keeps its data: bindings and spaces still work
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
+                                             const XrInteractionProfileSuggestedBinding* info) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    Instance* live = find_instance(instance);
+    if (live == nullptr)
+      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+    if (!has_type(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+                  "not an XrInteractionProfileSuggestedBinding");
+    if (info->countSuggestedBindings == 0 || info->suggestedBindings == nullptr)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "no suggested bindings");
+    const std::string* profile_path = live->paths.find(info->interactionProfile);
+    if (profile_path == nullptr)
+      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown interaction profile path");
+    const InteractionProfile* profile = find_interaction_profile(*profile_path);
+    if (profile == nullptr)
+      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+                  "interaction profile " + *profile_path + " is not one the runtime knows");
+    std::vector<SuggestedBinding> bindings;
+    for (std::uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
+      const XrActionSuggestedBinding& b = info->suggestedBindings[i];
+      const Action* action = rt.actions.find(raw(b.action));
+      if (action == nullptr)
+        return fail(XR_ERROR_HANDLE_INVALID, __func__,
+                    "binding " + std::to_string(i) + ": unknown action");
+      const std::string* path = live->paths.find(b.binding);
+      if (path == nullptr)
+        return fail(XR_ERROR_PATH_INVALID, __func__,
+                    "binding " + std::to_string(i) + ": unknown path");
+      if (!resolve_binding(*profile, *path))
+        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+                    *path + " is not a component of " + *profile_path);
+      bindings.push_back(SuggestedBinding{action->data, *path});
+    }
+    if (live->any_attached)
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+                  "action sets are attached to a session");
+    live->suggested[*profile_path] = std::move(bindings);  // replaces earlier suggestions
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
+        info->actionSets == nullptr)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+                  "not an XrSessionActionSetsAttachInfo with action sets");
+    for (std::uint32_t i = 0; i < info->countActionSets; ++i)
+      if (rt.action_sets.find(raw(info->actionSets[i])) == nullptr)
+        return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+    if (!s->attached_sets.empty())
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+                  "the session's action sets are attached already");
+    Instance& instance = *rt.instance;
+    for (std::uint32_t i = 0; i < info->countActionSets; ++i) {
+      const std::uint64_t set = raw(info->actionSets[i]);
+      if (std::find(s->attached_sets.begin(), s->attached_sets.end(), set) ==
+          s->attached_sets.end()) {
+        s->attached_sets.push_back(set);
+        rt.action_sets.find(set)->attached_to.push_back(raw(session));
+      }
+    }
+    instance.any_attached = true;
+    // The profile: the first of the preference list the application suggested bindings for.
+    s->profile.clear();
+    for (const std::string_view candidate : kProfilePreference)
+      if (instance.suggested.contains(std::string(candidate))) {
+        s->profile = candidate;
+        break;
+      }
+    if (s->profile.empty() && !instance.suggested.empty())
+      s->profile = instance.suggested.begin()->first;
+    if (!s->profile.empty()) {
+      const InteractionProfile& profile = *find_interaction_profile(s->profile);
+      for (const SuggestedBinding& b : instance.suggested[s->profile]) {
+        if (!is_attached_to(*b.action, raw(session)))
+          continue;
+        const auto target = resolve_binding(profile, b.path);
+        const int hand = hand_index(instance, instance.paths.lookup(target->user_path));
+        const auto& subactions = b.action->subaction_paths;
+        const bool declared =
+            subactions.empty() ||
+            std::find(subactions.begin(), subactions.end(),
+                      instance.paths.lookup(target->user_path)) != subactions.end();
+        if (hand >= 0 && declared)
+          b.action->bound[static_cast<std::size_t>(hand)].emplace_back(target->subpath);
+      }
+    }
+    XrEventDataBuffer event{};
+    auto& changed = *reinterpret_cast<XrEventDataInteractionProfileChanged*>(&event);
+    changed.type = XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED;
+    changed.next = nullptr;
+    changed.session = session;
+    queue_event(event);
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
+                                        XrInteractionProfileState* state) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(state, XR_TYPE_INTERACTION_PROFILE_STATE))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrInteractionProfileState");
+    if (s->attached_sets.empty())
+      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__, "no action sets attached");
+    Instance& instance = *runtime().instance;
+    const std::string* path = instance.paths.find(top_level);
+    if (path == nullptr)
+      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown path");
+    if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *path) ==
+        std::end(kTopLevelPaths))
+      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__, *path + " is not a top-level user path");
+    state->interactionProfile = hand_index(instance, top_level) >= 0 && !s->profile.empty()
+                                    ? *instance.paths.intern(s->profile)
+                                    : XR_NULL_PATH;
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Runtime& rt = runtime();
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
+        (info->countActiveActionSets > 0 && info->activeActionSets == nullptr))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionsSyncInfo");
+    std::vector<std::pair<ActionSet*, XrPath>> active;
+    for (std::uint32_t i = 0; i < info->countActiveActionSets; ++i) {
+      const XrActiveActionSet& a = info->activeActionSets[i];
+      ActionSet* set = rt.action_sets.find(raw(a.actionSet));
+      if (set == nullptr)
+        return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+      if (std::find(set->attached_to.begin(), set->attached_to.end(), raw(session)) ==
+          set->attached_to.end())
+        return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__,
+                    "action set '" + set->name + "' is not attached to the session");
+      if (a.subactionPath != XR_NULL_PATH) {
+        if (rt.instance->paths.find(a.subactionPath) == nullptr)
+          return fail(XR_ERROR_PATH_INVALID, __func__, "unknown subaction path");
+        const bool used = std::any_of(set->actions.begin(), set->actions.end(), [&](const auto& d) {
+          return std::find(d->subaction_paths.begin(), d->subaction_paths.end(), a.subactionPath) !=
+                 d->subaction_paths.end();
+        });
+        if (!used)
+          return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+                      "no action of set '" + set->name + "' has that subaction path");
+      }
+      active.emplace_back(set, a.subactionPath);
+    }
+    ++s->syncs;
+    if (s->graphics == Graphics::kHeadless) {
+      s->frames_submitted = std::max(s->waits, s->syncs);
+      count_frame(raw(session), *s);
+    }
+    const bool focused = s->queued_state == XR_SESSION_STATE_FOCUSED;
+    const XrTime time = s->last_predicted_ns > 0 ? s->last_predicted_ns : monotonic_now_ns();
+    const DeviceSample& sample = sample_devices(*s, time);
+    for (const std::uint64_t set_handle : s->attached_sets) {
+      const ActionSet& set = *rt.action_sets.find(set_handle);
+      const auto it = std::find_if(active.begin(), active.end(),
+                                   [&](const auto& a) { return a.first == &set; });
+      for (const auto& action : set.actions) {
+        for (int hand = 0; hand < 2; ++hand) {
+          ActionData::State& state = action->state[static_cast<std::size_t>(hand)];
+          const bool hand_active =
+              it != active.end() &&
+              (it->second == XR_NULL_PATH || hand_index(*rt.instance, it->second) == hand);
+          const auto& bound = action->bound[static_cast<std::size_t>(hand)];
+          const bool now_active = focused && hand_active && !bound.empty();
+          float value = 0.0f;
+          for (const std::string& component : bound)
+            value = std::max(value, component_value(sample, hand, component));
+          const bool boolean = value > 0.5f;
+          const bool was_active = state.active;
+          state.changed = now_active && was_active &&
+                          (action->type == XR_ACTION_TYPE_BOOLEAN_INPUT ? boolean != state.boolean
+                                                                        : value != state.value);
+          if (state.changed || (now_active && !was_active))
+            state.last_change = time;
+          state.active = now_active;
+          state.boolean = now_active && boolean;
+          state.value = now_active ? value : 0.0f;
+        }
+      }
+    }
+    return focused ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
+  });
+}
+
+XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
+                                 XrActionStateBoolean* state) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    if (!has_type(state, XR_TYPE_ACTION_STATE_BOOLEAN))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateBoolean");
+    ActionData::State s;
+    const XrResult r = prepare_state(
+        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
+        [](XrActionType t) { return t == XR_ACTION_TYPE_BOOLEAN_INPUT; }, &s);
+    if (XR_FAILED(r))
+      return r;
+    state->currentState = s.boolean ? XR_TRUE : XR_FALSE;
+    state->changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
+    state->lastChangeTime = s.last_change;
+    state->isActive = s.active ? XR_TRUE : XR_FALSE;
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info,
+                               XrActionStateFloat* state) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    if (!has_type(state, XR_TYPE_ACTION_STATE_FLOAT))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateFloat");
+    ActionData::State s;
+    const XrResult r = prepare_state(
+        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
+        [](XrActionType t) { return t == XR_ACTION_TYPE_FLOAT_INPUT; }, &s);
+    if (XR_FAILED(r))
+      return r;
+    state->currentState = s.value;
+    state->changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
+    state->lastChangeTime = s.last_change;
+    state->isActive = s.active ? XR_TRUE : XR_FALSE;
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info,
+                                  XrActionStateVector2f* state) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    if (!has_type(state, XR_TYPE_ACTION_STATE_VECTOR2F))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateVector2f");
+    ActionData::State s;
+    const XrResult r = prepare_state(
+        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
+        [](XrActionType t) { return t == XR_ACTION_TYPE_VECTOR2F_INPUT; }, &s);
+    if (XR_FAILED(r))
+      return r;
+    state->currentState = XrVector2f{0.0f, 0.0f};  // the thumbsticks rest
+    state->changedSinceLastSync = XR_FALSE;
+    state->lastChangeTime = s.last_change;
+    state->isActive = s.active ? XR_TRUE : XR_FALSE;
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info,
+                              XrActionStatePose* state) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    if (!has_type(state, XR_TYPE_ACTION_STATE_POSE))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStatePose");
+    ActionData::State s;
+    const XrResult r = prepare_state(
+        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
+        [](XrActionType t) { return t == XR_ACTION_TYPE_POSE_INPUT; }, &s);
+    if (XR_FAILED(r))
+      return r;
+    state->isActive = s.active ? XR_TRUE : XR_FALSE;
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrEnumerateBoundSourcesForAction(XrSession session,
+                                          const XrBoundSourcesForActionEnumerateInfo* info,
+                                          uint32_t capacity, uint32_t* count, XrPath* sources) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+                  "not an XrBoundSourcesForActionEnumerateInfo");
+    ActionData* action = nullptr;
+    if (const XrResult r = find_attached_action(
+            __func__, raw(session), info->action, [](XrActionType) { return true; }, &action);
+        XR_FAILED(r))
+      return r;
+    Instance& instance = *runtime().instance;
+    std::vector<XrPath> paths;
+    for (int hand = 0; hand < 2; ++hand)
+      for (const std::string& component : action->bound[static_cast<std::size_t>(hand)])
+        paths.push_back(*instance.paths.intern(
+            (hand == 0 ? "/user/hand/left" : "/user/hand/right") + component));
+    return two_call(__func__, capacity, count, sources, static_cast<std::uint32_t>(paths.size()),
+                    [&](XrPath& path, std::uint32_t i) {
+                      path = paths[i];
+                      return true;
+                    });
+  });
+}
+
+XrResult xrGetInputSourceLocalizedName(XrSession session,
+                                       const XrInputSourceLocalizedNameGetInfo* info,
+                                       uint32_t capacity, uint32_t* count, char* buffer) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+                  "not an XrInputSourceLocalizedNameGetInfo");
+    const XrInputSourceLocalizedNameFlags all =
+        XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT |
+        XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT |
+        XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT;
+    if (info->whichComponents == 0 || (info->whichComponents & ~all) != 0)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "whichComponents");
+    if (s->attached_sets.empty())
+      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__, "no action sets attached");
+    const std::string* path = runtime().instance->paths.find(info->sourcePath);
+    if (path == nullptr)
+      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown source path");
+    const bool left = path->starts_with("/user/hand/left/");
+    const bool right = path->starts_with("/user/hand/right/");
+    if (!left && !right)
+      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__, *path + " is not a bound source");
+    std::string name;
+    const auto add = [&](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
+    if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT) != 0)
+      add(left ? "Left Hand" : "Right Hand");
+    if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT) != 0)
+      add("Simulated Controller");
+    if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT) != 0)
+      add(component_label(std::string_view(*path).substr(left ? 15 : 16)));
+    return two_call(__func__, capacity, count, buffer, static_cast<std::uint32_t>(name.size() + 1),
+                    [&](char& c, std::uint32_t i) {
+                      c = i < name.size() ? name[i] : '\0';
+                      return true;
+                    });
+  });
+}
+
+XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
+                               const XrHapticBaseHeader* feedback) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_HAPTIC_ACTION_INFO))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticActionInfo");
+    ActionData* action = nullptr;
+    if (const XrResult r = find_attached_action(
+            __func__, raw(session), info->action,
+            [](XrActionType t) { return t == XR_ACTION_TYPE_VIBRATION_OUTPUT; }, &action);
+        XR_FAILED(r))
+      return r;
+    int hands[2] = {-1, -1}, count = 0;
+    if (const XrResult r = query_hands(__func__, *action, info->subactionPath, hands, &count);
+        XR_FAILED(r))
+      return r;
+    if (!has_type(feedback, XR_TYPE_HAPTIC_VIBRATION))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticVibration");
+    const auto& vibration = *reinterpret_cast<const XrHapticVibration*>(feedback);
+    if (!(vibration.amplitude >= 0.0f && vibration.amplitude <= 1.0f) ||
+        !(vibration.frequency >= 0.0f) || vibration.duration < XR_MIN_HAPTIC_DURATION)
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+                  "amplitude outside [0, 1], a negative frequency or duration");
+    if (s->queued_state != XR_SESSION_STATE_FOCUSED)
+      return XR_SESSION_NOT_FOCUSED;
+    if (HapticsLog* log = runtime().haptics_log.get())
+      for (int i = 0; i < count; ++i)
+        if (hands[i] >= 0 && !action->bound[static_cast<std::size_t>(hands[i])].empty())
+          log->apply(monotonic_now_ns(), action->name,
+                     hands[i] == 0 ? "/user/hand/left" : "/user/hand/right", vibration.duration,
+                     vibration.frequency, vibration.amplitude);
+    return XR_SUCCESS;
+  });
+}
+
+XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
+  return guarded(__func__, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    Session* s = nullptr;
+    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_HAPTIC_ACTION_INFO))
+      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticActionInfo");
+    ActionData* action = nullptr;
+    if (const XrResult r = find_attached_action(
+            __func__, raw(session), info->action,
+            [](XrActionType t) { return t == XR_ACTION_TYPE_VIBRATION_OUTPUT; }, &action);
+        XR_FAILED(r))
+      return r;
+    int hands[2] = {-1, -1}, count = 0;
+    if (const XrResult r = query_hands(__func__, *action, info->subactionPath, hands, &count);
+        XR_FAILED(r))
+      return r;
+    if (s->queued_state != XR_SESSION_STATE_FOCUSED)
+      return XR_SESSION_NOT_FOCUSED;
+    if (HapticsLog* log = runtime().haptics_log.get())
+      for (int i = 0; i < count; ++i)
+        if (hands[i] >= 0 && !action->bound[static_cast<std::size_t>(hands[i])].empty())
+          log->stop(monotonic_now_ns(), action->name,
+                    hands[i] == 0 ? "/user/hand/left" : "/user/hand/right");
+    return XR_SUCCESS;
+  });
+}
+
+}  // namespace api
+}  // namespace egoreach::simxr

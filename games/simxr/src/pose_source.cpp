@@ -1,0 +1,249 @@
+#include "pose_source.h"
+
+#include <cmath>
+#include <deque>
+#include <vector>
+
+#include <glm/gtx/quaternion.hpp>
+
+#include "egoreach/core/motion/bvh.h"
+#include "egoreach/core/tracking/headset_model.h"
+#include "framework/simulated_input.h"
+#include "framework/simulated_subject.h"
+
+namespace egoreach::simxr {
+namespace {
+
+// Derives the devices from a body pose, with the headset's mounts for its skeleton.
+class DeviceDeriver {
+ public:
+  static Result<DeviceDeriver> make(const Skeleton& skeleton, const Pose& reference) {
+    auto model = tracking::make_headset_model(skeleton, reference);
+    if (!model)
+      return Error{model.error()};
+    DeviceDeriver d;
+    d.model_ = std::move(model).value();
+    d.global_.resize(static_cast<std::size_t>(skeleton.joint_count()));
+    return d;
+  }
+  tracking::TrackedDevices derive(const Skeleton& skeleton, const Pose& pose) {
+    compute_global_transforms(skeleton, pose, global_);
+    return tracking::derive_tracked_devices(skeleton, global_, model_);
+  }
+
+ private:
+  tracking::HeadsetModel model_;
+  std::vector<RigidTransform> global_;
+};
+
+// A BVH recording replayed in a loop: frame floor(t / frame time) modulo the frame count, so
+// a session longer than the recording keeps moving (and a test can compute the frame).
+class BvhReplay final : public PoseSource {
+ public:
+  static Result<std::unique_ptr<PoseSource>> make(const std::string& path) {
+    auto motion = read_bvh_file(path);
+    if (!motion)
+      return Error{motion.error()};
+    if (motion.value().frame_count < 1)
+      return make_error(path + ": the recording has no frames");
+    std::unique_ptr<BvhReplay> replay(new BvhReplay(std::move(motion).value()));
+    const Skeleton& skeleton = replay->motion_.skeleton;
+    // The mounts are read in the rig's rest pose (a T-pose with the palms down, as BVH rigs
+    // are), or in the first frame when the rest pose gives no body directions.
+    auto deriver = DeviceDeriver::make(skeleton, make_rest_pose(skeleton));
+    if (!deriver)
+      deriver = DeviceDeriver::make(skeleton, replay->motion_.pose_at(0));
+    if (!deriver)
+      return make_error(path + ": " + deriver.error());
+    replay->deriver_ = std::move(deriver).value();
+    replay->pose_ = replay->motion_.pose_at(0);
+    return std::unique_ptr<PoseSource>(std::move(replay));
+  }
+
+  const DeviceSample& sample(double time_s) override {
+    const double frames = std::floor(std::max(time_s, 0.0) / motion_.frame_time_s);
+    const int frame = static_cast<int>(std::fmod(frames, static_cast<double>(motion_.frame_count)));
+    if (frame != frame_) {
+      motion_.pose_at(frame, pose_);
+      current_.devices = deriver_->derive(motion_.skeleton, pose_);
+      frame_ = frame;
+    }
+    return current_;
+  }
+
+ private:
+  explicit BvhReplay(BvhMotion motion) : motion_(std::move(motion)) {}
+  BvhMotion motion_;
+  std::optional<DeviceDeriver> deriver_;
+  Pose pose_;
+  int frame_ = -1;
+  DeviceSample current_;
+};
+
+// The scripted seated patient: core's simulated patient (the default humanoid at the
+// configured height) played by the games' SimulatedPatientInput, which reaches for each new
+// target and corrects from the displayed hand, as in headless sessions. It answers a new
+// question kAnswerDelayS after it was asked; while buttons are shown it points its reaching
+// hand's aim ray at the chosen one from kPointLeadS before, and holds select for kPressS.
+class ScriptedPatient final : public PoseSource {
+ public:
+  static constexpr double kAnswerDelayS = 0.6;
+  static constexpr double kPointLeadS = 0.3;
+  static constexpr double kPressS = 0.25;
+  static constexpr std::size_t kHistory = 256;  // ~2.8 s of 90 Hz frames
+
+  static Result<std::unique_ptr<PoseSource>> make(const Settings& settings) {
+    std::unique_ptr<ScriptedPatient> p(new ScriptedPatient(settings));
+    if (const Status status = p->build(settings.hand); !status)
+      return Error{status.error()};
+    return std::unique_ptr<PoseSource>(std::move(p));
+  }
+
+  const DeviceSample& sample(double time_s) override {
+    if (!history_.empty() && time_s < history_.back().first) {
+      // An earlier time: the newest kept frame at or before it.
+      for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+        if (it->first <= time_s)
+          return it->second;
+      return history_.front().second;
+    }
+    if (!history_.empty() && time_s == history_.back().first)
+      return history_.back().second;
+    subject_->patient().pose_at(time_s, pose_);
+    DeviceSample s;
+    s.devices = deriver_->derive(subject_->skeleton(), pose_);
+    apply_answer(time_s, s);
+    latest_s_ = std::max(latest_s_, time_s);
+    history_.emplace_back(time_s, s);
+    if (history_.size() > kHistory)
+      history_.pop_front();
+    return history_.back().second;
+  }
+
+  void observe(const PatientScene& scene) override {
+    latest_s_ = std::max(latest_s_, scene.time_s);
+    if (scene.hand && *scene.hand != hand_ && history_.size() <= 1)
+      (void)build(*scene.hand);  // the application names the playing hand before it plays
+    games::Scene seen;
+    if (scene.target_active) {
+      games::SceneTarget target;
+      target.name = scene.target_on_body ? "body" : "air";
+      target.position_world_m = scene.target_m;
+      target.radius_m = scene.target_radius_m;
+      target.on_body = scene.target_on_body;
+      target.state = scene.target_held ? games::TargetState::kHeld : games::TargetState::kShown;
+      seen.targets.push_back(target);
+      seen.active = 0;
+    }
+    seen.activation_serial = static_cast<int>(scene.target_serial);
+    task::HandSample hand;
+    hand.palm_world_m =
+        scene.displayed_hand_m.value_or(subject_->patient().planned_palm_world_m(scene.time_s));
+    if (scene.target_active)
+      input_->observe(seen, hand, scene.time_s);
+    if (scene.question_active && (!question_ || question_->serial != scene.question_serial)) {
+      Question q;
+      q.serial = scene.question_serial;
+      q.asked_s = scene.time_s;
+      q.noticed = decide(scene.question_gain_db);
+      question_ = q;
+    }
+    if (question_ && question_->serial == scene.question_serial)
+      question_->buttons = scene.question_active ? scene.buttons_m : std::nullopt;
+  }
+
+  std::optional<PatientAnswer> answer() const override {
+    if (!question_ || latest_s_ < question_->asked_s + kAnswerDelayS)
+      return std::nullopt;
+    return PatientAnswer{question_->serial, question_->noticed};
+  }
+
+ private:
+  struct Question {
+    std::uint32_t serial = 0;
+    double asked_s = 0.0;
+    bool noticed = false;
+    std::optional<std::array<glm::vec3, 2>> buttons;  // yes, no
+  };
+
+  explicit ScriptedPatient(const Settings& settings) : settings_(settings) {}
+
+  Status build(task::Handedness hand) {
+    simulation::PatientProfile profile;
+    profile.handedness = hand;
+    profile.seed = settings_.seed;
+    if (settings_.answer.kind == AnswerPolicy::Kind::kObserver) {
+      profile.amplification_detection.threshold_db = settings_.answer.threshold_db;
+      profile.hindrance_detection.threshold_db = settings_.answer.threshold_db;
+    }
+    auto subject = games::SimulatedSubject::synthetic(settings_.patient_height_m, profile);
+    if (!subject)
+      return Error{"the scripted patient: " + subject.error()};
+    subject_ = std::move(subject).value();
+    pose_ = make_rest_pose(subject_->skeleton());
+    subject_->patient().pose_at(0.0, pose_);  // seated, arms hanging: the mounts' reference
+    auto deriver = DeviceDeriver::make(subject_->skeleton(), pose_);
+    if (!deriver)
+      return Error{"the scripted patient's headset: " + deriver.error()};
+    deriver_ = std::move(deriver).value();
+    input_ = std::make_unique<games::SimulatedPatientInput>(subject_->patient());
+    hand_ = hand;
+    history_.clear();
+    return {};
+  }
+
+  bool decide(float gain_db) {
+    const double level = std::fabs(static_cast<double>(gain_db));
+    switch (settings_.answer.kind) {
+      case AnswerPolicy::Kind::kYes:
+        return false;
+      case AnswerPolicy::Kind::kNo:
+        return true;
+      case AnswerPolicy::Kind::kThreshold:
+        return level >= settings_.answer.threshold_db;
+      case AnswerPolicy::Kind::kObserver:
+        break;
+    }
+    return subject_->patient().answer_detection(gain_db) == calibration::Answer::no;
+  }
+
+  // Points the reaching hand at the chosen button and presses select, while answering.
+  void apply_answer(double time_s, DeviceSample& s) const {
+    if (!question_ || !question_->buttons)
+      return;
+    const double answer_s = question_->asked_s + kAnswerDelayS;
+    if (time_s < answer_s - kPointLeadS || time_s >= answer_s + kPressS)
+      return;
+    const std::size_t hand = hand_ == task::Handedness::kLeft ? 0 : 1;
+    tracking::DevicePose& aim = s.devices.aim[hand];
+    const glm::vec3 button = (*question_->buttons)[question_->noticed ? 1 : 0];
+    const glm::vec3 to = button - aim.position_m;
+    if (glm::length(to) > 1e-4f)
+      aim.orientation = glm::rotation(glm::vec3(0.0f, 0.0f, -1.0f), glm::normalize(to));
+    s.select[hand] = time_s >= answer_s;
+  }
+
+  Settings settings_;
+  std::unique_ptr<games::SimulatedSubject> subject_;
+  std::unique_ptr<games::SimulatedPatientInput> input_;
+  std::optional<DeviceDeriver> deriver_;
+  task::Handedness hand_ = task::Handedness::kRight;
+  Pose pose_;
+  std::deque<std::pair<double, DeviceSample>> history_;
+  double latest_s_ = 0.0;
+  std::optional<Question> question_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<PoseSource>> make_pose_source(const Settings& settings) {
+  if (settings.motion_bvh) {
+    auto replay = BvhReplay::make(*settings.motion_bvh);
+    if (!replay)
+      return Error{"EGOREACH_SIMXR_MOTION: " + replay.error()};
+    return replay;
+  }
+  return ScriptedPatient::make(settings);
+}
+
+}  // namespace egoreach::simxr

@@ -1,0 +1,149 @@
+#include "settings.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+namespace egoreach::simxr {
+namespace {
+
+Error bad(const char* name, std::string_view value, std::string_view expected) {
+  return make_error(std::string(name) + "='" + std::string(value) + "': expected " +
+                    std::string(expected));
+}
+
+template <typename T>
+std::optional<T> parse_number(std::string_view text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end)
+    return std::nullopt;
+  return value;
+}
+
+// An integer variable in [min, max]; absent = nullopt.
+Result<std::optional<std::int64_t>> integer(const Environment& env, const char* name,
+                                            std::int64_t min, std::int64_t max) {
+  const char* text = env(name);
+  if (text == nullptr)
+    return std::optional<std::int64_t>{};
+  const auto value = parse_number<std::int64_t>(text);
+  if (!value || *value < min || *value > max)
+    return bad(name, text, "an integer from " + std::to_string(min) + " to " + std::to_string(max));
+  return std::optional<std::int64_t>(*value);
+}
+
+Result<std::optional<double>> real(const Environment& env, const char* name, double min,
+                                   double max) {
+  const char* text = env(name);
+  if (text == nullptr)
+    return std::optional<double>{};
+  const auto value = parse_number<double>(text);
+  if (!value || !std::isfinite(*value) || *value < min || *value > max)
+    return bad(name, text, "a number from " + std::to_string(min) + " to " + std::to_string(max));
+  return std::optional<double>(*value);
+}
+
+Result<AnswerPolicy> answer_policy(const char* text) {
+  constexpr const char* kName = "EGOREACH_SIMXR_ANSWER";
+  constexpr std::string_view kExpected =
+      "yes, no, threshold:DB or observer[:JND_DB] (DB from 0 to 40)";
+  const std::string_view value(text);
+  AnswerPolicy policy;
+  if (value == "yes") {
+    policy.kind = AnswerPolicy::Kind::kYes;
+    return policy;
+  }
+  if (value == "no") {
+    policy.kind = AnswerPolicy::Kind::kNo;
+    return policy;
+  }
+  if (value == "observer")
+    return policy;
+  const std::size_t colon = value.find(':');
+  if (colon == std::string_view::npos)
+    return bad(kName, value, kExpected);
+  const std::string_view kind = value.substr(0, colon);
+  const auto db = parse_number<double>(value.substr(colon + 1));
+  if (!db || !std::isfinite(*db) || *db < 0.0 || *db > 40.0)
+    return bad(kName, value, kExpected);
+  if (kind == "threshold")
+    policy.kind = AnswerPolicy::Kind::kThreshold;
+  else if (kind != "observer")
+    return bad(kName, value, kExpected);
+  policy.threshold_db = *db;
+  return policy;
+}
+
+std::optional<std::string> path(const Environment& env, const char* name) {
+  const char* text = env(name);
+  if (text == nullptr || *text == '\0')
+    return std::nullopt;
+  return std::string(text);
+}
+
+}  // namespace
+
+Result<Settings> read_settings(const Environment& env) {
+  Settings s;
+  s.motion_bvh = path(env, "EGOREACH_SIMXR_MOTION");
+  s.dump_dir = path(env, "EGOREACH_SIMXR_DUMP");
+  s.haptics_log = path(env, "EGOREACH_SIMXR_HAPTICS_LOG");
+
+  constexpr std::int64_t kMaxFrames = std::int64_t{1} << 40;
+  auto frames = integer(env, "EGOREACH_SIMXR_FRAMES", 1, kMaxFrames);
+  if (!frames)
+    return Error{frames.error()};
+  s.exit_after_frames = frames.value();
+  auto every = integer(env, "EGOREACH_SIMXR_DUMP_EVERY", 1, kMaxFrames);
+  if (!every)
+    return Error{every.error()};
+  s.dump_every = every.value().value_or(1);
+  auto lose = integer(env, "EGOREACH_SIMXR_FAIL_AFTER_FRAMES", 1, kMaxFrames);
+  if (!lose)
+    return Error{lose.error()};
+  s.lose_after_frames = lose.value();
+  auto seed = integer(env, "EGOREACH_SIMXR_SEED", 0, std::int64_t{1} << 62);
+  if (!seed)
+    return Error{seed.error()};
+  s.seed = static_cast<std::uint64_t>(seed.value().value_or(1));
+
+  auto refresh = real(env, "EGOREACH_SIMXR_REFRESH_HZ", 1.0, 1000.0);
+  if (!refresh)
+    return Error{refresh.error()};
+  s.refresh_hz = refresh.value().value_or(90.0);
+  auto height = real(env, "EGOREACH_SIMXR_PATIENT_HEIGHT_M", 1.0, 2.3);
+  if (!height)
+    return Error{height.error()};
+  s.patient_height_m = static_cast<float>(height.value().value_or(1.70));
+
+  if (const char* text = env("EGOREACH_SIMXR_ANSWER")) {
+    auto policy = answer_policy(text);
+    if (!policy)
+      return Error{policy.error()};
+    s.answer = policy.value();
+  }
+  if (const char* text = env("EGOREACH_SIMXR_HAND")) {
+    const std::string_view hand(text);
+    if (hand == "left")
+      s.hand = task::Handedness::kLeft;
+    else if (hand != "right")
+      return bad("EGOREACH_SIMXR_HAND", hand, "left or right");
+  }
+  if (const char* text = env("EGOREACH_SIMXR_EYE_SIZE")) {
+    const std::string_view size(text);
+    const std::size_t x = size.find('x');
+    const auto w =
+        x == std::string_view::npos ? std::nullopt : parse_number<std::uint32_t>(size.substr(0, x));
+    const auto h = x == std::string_view::npos ? std::nullopt
+                                               : parse_number<std::uint32_t>(size.substr(x + 1));
+    if (!w || !h || *w < 16 || *h < 16 || *w > 4096 || *h > 4096)
+      return bad("EGOREACH_SIMXR_EYE_SIZE", size, "WIDTHxHEIGHT, each from 16 to 4096 pixels");
+    s.eye_width = *w;
+    s.eye_height = *h;
+  }
+  return s;
+}
+
+}  // namespace egoreach::simxr

@@ -1,0 +1,51 @@
+#pragma once
+// The simulated runtime's settings, read from the environment once per instance (SPEC section
+// 8 and docs/architecture.md). A malformed value refuses the instance with a message naming
+// the variable, so a test never runs on a setting it did not mean.
+// Units: seconds, metres, dB, Hz, pixels.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "egoreach/core/result.h"
+#include "egoreach/core/task/thesis_targets.h"
+
+namespace egoreach::simxr {
+
+// How the scripted patient answers the detection question.
+struct AnswerPolicy {
+  enum class Kind {
+    kObserver,   // a seeded psychometric observer whose JND is threshold_db (SPEC section 5)
+    kYes,        // always "yes" (never notices)
+    kNo,         // always "no" (always notices)
+    kThreshold,  // "no" exactly when |gain| >= threshold_db
+  };
+  Kind kind = Kind::kObserver;
+  double threshold_db = 2.0;
+};
+
+struct Settings {
+  std::optional<std::string> motion_bvh;          // EGOREACH_SIMXR_MOTION: replay (looped)
+  std::optional<std::int64_t> exit_after_frames;  // EGOREACH_SIMXR_FRAMES
+  std::optional<std::string> dump_dir;            // EGOREACH_SIMXR_DUMP
+  std::int64_t dump_every = 1;                    // EGOREACH_SIMXR_DUMP_EVERY
+  std::optional<std::int64_t> lose_after_frames;  // EGOREACH_SIMXR_FAIL_AFTER_FRAMES
+  std::optional<std::string> haptics_log;         // EGOREACH_SIMXR_HAPTICS_LOG
+  AnswerPolicy answer;                            // EGOREACH_SIMXR_ANSWER
+  double refresh_hz = 90.0;                       // EGOREACH_SIMXR_REFRESH_HZ
+  std::uint32_t eye_width = 720;                  // EGOREACH_SIMXR_EYE_SIZE=WxH
+  std::uint32_t eye_height = 800;
+  task::Handedness hand = task::Handedness::kRight;  // EGOREACH_SIMXR_HAND
+  float patient_height_m = 1.70f;                    // EGOREACH_SIMXR_PATIENT_HEIGHT_M
+  std::uint64_t seed = 1;                            // EGOREACH_SIMXR_SEED
+};
+
+// The variables' value or nullptr; std::getenv in the runtime, a map in tests.
+using Environment = std::function<const char*(const char*)>;
+
+// Errors name the variable, the value and the accepted range.
+Result<Settings> read_settings(const Environment& environment);
+
+}  // namespace egoreach::simxr
