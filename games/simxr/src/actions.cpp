@@ -162,6 +162,8 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
       return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
     if (!has_type(info, XR_TYPE_ACTION_SET_CREATE_INFO) || set == nullptr)
       return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionSetCreateInfo");
+    if (info->actionSetName[0] == '\0')
+      return fail(XR_ERROR_NAME_INVALID, __func__, "empty actionSetName");
     if (!is_valid_name(info->actionSetName))
       return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionSetName is not [a-z0-9-_.]+");
     if (!is_valid_localized_name(info->localizedActionSetName))
@@ -209,6 +211,8 @@ XrResult xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrActio
     if (!parent->attached_to.empty())
       return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
                   "action set '" + parent->name + "' is attached");
+    if (info->actionName[0] == '\0')
+      return fail(XR_ERROR_NAME_INVALID, __func__, "empty actionName");
     if (!is_valid_name(info->actionName))
       return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionName is not [a-z0-9-_.]+");
     if (!is_valid_localized_name(info->localizedActionName))

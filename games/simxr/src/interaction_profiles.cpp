@@ -214,16 +214,16 @@ std::optional<BindingTarget> resolve_binding(const InteractionProfile& profile,
     const std::string_view rest = binding.substr(user.size());
     // A component, or its identifier alone (/input/trigger for /input/trigger/value): the
     // runtime then picks the component, the first one listed.
-    for (const ProfileComponent& component : profile.components) {
-      if (!component.user_path.empty() && component.user_path != user)
-        continue;
-      const bool exact = component.subpath == rest;
-      const bool parent = component.subpath.starts_with(rest) &&
-                          component.subpath.size() > rest.size() &&
-                          component.subpath[rest.size()] == '/';
-      if (exact || parent)
+    const auto applies = [&](const ProfileComponent& c) {
+      return c.user_path.empty() || c.user_path == user;
+    };
+    for (const ProfileComponent& component : profile.components)
+      if (applies(component) && component.subpath == rest)
         return BindingTarget{user, component.subpath, component.type};
-    }
+    for (const ProfileComponent& component : profile.components)
+      if (applies(component) && component.subpath.starts_with(rest) &&
+          component.subpath.size() > rest.size() && component.subpath[rest.size()] == '/')
+        return BindingTarget{user, component.subpath, component.type};
   }
   return std::nullopt;
 }

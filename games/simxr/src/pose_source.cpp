@@ -48,11 +48,9 @@ class BvhReplay final : public PoseSource {
       return make_error(path + ": the recording has no frames");
     std::unique_ptr<BvhReplay> replay(new BvhReplay(std::move(motion).value()));
     const Skeleton& skeleton = replay->motion_.skeleton;
-    // The mounts are read in the rig's rest pose (a T-pose with the palms down, as BVH rigs
-    // are), or in the first frame when the rest pose gives no body directions.
-    auto deriver = DeviceDeriver::make(skeleton, make_rest_pose(skeleton));
-    if (!deriver)
-      deriver = DeviceDeriver::make(skeleton, replay->motion_.pose_at(0));
+    // The mounts are read in the first frame, as `egoreach-cli track` reads them: a rig's rest
+    // pose need not be upright (the mocap rig's is not).
+    auto deriver = DeviceDeriver::make(skeleton, replay->motion_.pose_at(0));
     if (!deriver)
       return make_error(path + ": " + deriver.error());
     replay->deriver_ = std::move(deriver).value();

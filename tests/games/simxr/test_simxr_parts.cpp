@@ -1,0 +1,223 @@
+// The simulated runtime's parts without the loader: its settings (every variable, good and
+// bad), the path rules against an independent reference over every short string of a small
+// alphabet, PNG encoding decoded by Qt's own decoder, the frame pacing over random request
+// times, and the interaction profile table against the bindings hello_xr suggests.
+#include <QtTest>
+
+#include <QImage>
+#include <QRegularExpression>
+
+#include <map>
+#include <random>
+
+#include "frame_timing.h"
+#include "interaction_profiles.h"
+#include "paths.h"
+#include "png_writer.h"
+#include "settings.h"
+
+using namespace egoreach;
+using namespace egoreach::simxr;
+
+namespace {
+
+Result<Settings> read(const std::map<std::string, std::string>& values) {
+  return read_settings([&](const char* name) -> const char* {
+    const auto it = values.find(name);
+    return it == values.end() ? nullptr : it->second.c_str();
+  });
+}
+
+}  // namespace
+
+class TestSimxrParts : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void settings_defaults_and_values() {
+    auto defaults = read({});
+    QVERIFY(defaults.ok());
+    QVERIFY(!defaults.value().motion_bvh && !defaults.value().exit_after_frames &&
+            !defaults.value().dump_dir && !defaults.value().lose_after_frames);
+    QCOMPARE(defaults.value().dump_every, std::int64_t{1});
+    QCOMPARE(defaults.value().refresh_hz, 90.0);
+    QVERIFY(defaults.value().answer.kind == AnswerPolicy::Kind::kObserver);
+
+    auto s = read({{"EGOREACH_SIMXR_MOTION", "/tmp/a.bvh"},
+                   {"EGOREACH_SIMXR_FRAMES", "300"},
+                   {"EGOREACH_SIMXR_DUMP", "/tmp/d"},
+                   {"EGOREACH_SIMXR_DUMP_EVERY", "30"},
+                   {"EGOREACH_SIMXR_FAIL_AFTER_FRAMES", "7"},
+                   {"EGOREACH_SIMXR_ANSWER", "threshold:2.5"},
+                   {"EGOREACH_SIMXR_REFRESH_HZ", "120"},
+                   {"EGOREACH_SIMXR_EYE_SIZE", "640x480"},
+                   {"EGOREACH_SIMXR_HAND", "left"},
+                   {"EGOREACH_SIMXR_PATIENT_HEIGHT_M", "1.55"}});
+    QVERIFY2(s.ok(), s.ok() ? "" : s.error().c_str());
+    QCOMPARE(*s.value().motion_bvh, std::string("/tmp/a.bvh"));
+    QCOMPARE(*s.value().exit_after_frames, std::int64_t{300});
+    QCOMPARE(s.value().dump_every, std::int64_t{30});
+    QCOMPARE(*s.value().lose_after_frames, std::int64_t{7});
+    QVERIFY(s.value().answer.kind == AnswerPolicy::Kind::kThreshold);
+    QCOMPARE(s.value().answer.threshold_db, 2.5);
+    QCOMPARE(s.value().eye_width, 640u);
+    QCOMPARE(s.value().eye_height, 480u);
+    QVERIFY(s.value().hand == task::Handedness::kLeft);
+    QCOMPARE(s.value().patient_height_m, 1.55f);
+    for (const auto& [text, kind] : std::vector<std::pair<std::string, AnswerPolicy::Kind>>{
+             {"yes", AnswerPolicy::Kind::kYes},
+             {"no", AnswerPolicy::Kind::kNo},
+             {"observer:4", AnswerPolicy::Kind::kObserver}}) {
+      auto p = read({{"EGOREACH_SIMXR_ANSWER", text}});
+      QVERIFY(p.ok() && p.value().answer.kind == kind);
+    }
+  }
+
+  void settings_refused_naming_the_variable() {
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"EGOREACH_SIMXR_FRAMES", "0"},
+        {"EGOREACH_SIMXR_FRAMES", "12x"},
+        {"EGOREACH_SIMXR_FRAMES", "-3"},
+        {"EGOREACH_SIMXR_DUMP_EVERY", "0"},
+        {"EGOREACH_SIMXR_FAIL_AFTER_FRAMES", ""},
+        {"EGOREACH_SIMXR_ANSWER", "maybe"},
+        {"EGOREACH_SIMXR_ANSWER", "threshold:"},
+        {"EGOREACH_SIMXR_ANSWER", "threshold:-1"},
+        {"EGOREACH_SIMXR_ANSWER", "observer:nan"},
+        {"EGOREACH_SIMXR_REFRESH_HZ", "0"},
+        {"EGOREACH_SIMXR_REFRESH_HZ", "inf"},
+        {"EGOREACH_SIMXR_EYE_SIZE", "640"},
+        {"EGOREACH_SIMXR_EYE_SIZE", "8x8"},
+        {"EGOREACH_SIMXR_EYE_SIZE", "5000x100"},
+        {"EGOREACH_SIMXR_HAND", "both"},
+        {"EGOREACH_SIMXR_PATIENT_HEIGHT_M", "3"}};
+    for (const auto& [name, value] : bad) {
+      auto s = read({{name, value}});
+      QVERIFY2(!s.ok(), qPrintable(QString::fromStdString(name + "=" + value)));
+      QVERIFY2(s.error().find(name) != std::string::npos, s.error().c_str());
+    }
+  }
+
+  void paths_follow_the_well_formed_rules() {
+    // Every string of up to 5 characters over an alphabet with the edge cases, against a
+    // regular expression of the rules.
+    const QRegularExpression rule("^(/(?!\\.{1,2}(/|$))[a-z0-9_.-]+)+$");
+    const std::string alphabet = "/a.Z-";
+    std::vector<std::string> strings = {""};
+    int checked = 0;
+    for (int length = 1; length <= 5; ++length) {
+      std::vector<std::string> longer;
+      for (const std::string& s : strings)
+        for (const char c : alphabet) {
+          const std::string t = s + c;
+          longer.push_back(t);
+          const bool expected = rule.match(QString::fromStdString(t)).hasMatch();
+          QVERIFY2(is_well_formed_path(t) == expected, t.c_str());
+          ++checked;
+        }
+      strings = std::move(longer);
+    }
+    QVERIFY(checked > 3000);
+    QVERIFY(!is_well_formed_path("/" + std::string(XR_MAX_PATH_LENGTH, 'a')));
+    PathTable table;
+    const auto a = table.intern("/user/hand/left");
+    QVERIFY(a && *a != XR_NULL_PATH);
+    QCOMPARE(*table.intern("/user/hand/left"), *a);
+    QCOMPARE(*table.find(*a), std::string("/user/hand/left"));
+    QVERIFY(table.find(*a + 1) == nullptr && table.find(XR_NULL_PATH) == nullptr);
+    QVERIFY(!table.intern("/user//left"));
+  }
+
+  void png_decodes_to_the_pixels_written() {
+    std::mt19937 rng(7);
+    for (const auto& [w, h] :
+         std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 1}, {3, 2}, {17, 33}, {256, 9}}) {
+      std::vector<std::uint8_t> rgba(std::size_t{w} * h * 4);
+      for (auto& b : rgba)
+        b = static_cast<std::uint8_t>(rng());
+      const auto png = encode_png_rgba(rgba, w, h);
+      QImage image;
+      QVERIFY(image.loadFromData(png.data(), static_cast<int>(png.size()), "PNG"));
+      QCOMPARE(image.width(), static_cast<int>(w));
+      QCOMPARE(image.height(), static_cast<int>(h));
+      for (std::uint32_t y = 0; y < h; ++y)
+        for (std::uint32_t x = 0; x < w; ++x) {
+          const QRgb p = image.pixel(static_cast<int>(x), static_cast<int>(y));
+          const std::uint8_t* e = &rgba[(std::size_t{y} * w + x) * 4];
+          QVERIFY(qRed(p) == e[0] && qGreen(p) == e[1] && qBlue(p) == e[2] && qAlpha(p) == e[3]);
+        }
+    }
+  }
+
+  void frame_slots_pace_by_whole_periods() {
+    const XrTime epoch = 1'000'000'000;
+    FrameTiming timing(90.0, epoch);
+    QCOMPARE(timing.period_ns(), XrDuration{11'111'111});
+    std::mt19937_64 rng(3);
+    XrTime now = epoch - 5'000'000;
+    XrTime last_display = 0;
+    for (int i = 0; i < 20000; ++i) {
+      now += static_cast<XrTime>(rng() % 30'000'000);  // 0-30 ms between requests
+      const FrameSlot slot = timing.next(now);
+      QVERIFY(slot.display_ns > last_display);
+      QCOMPARE(slot.display_ns - slot.wake_ns, timing.period_ns());
+      QCOMPARE((slot.display_ns - epoch) % timing.period_ns(), XrDuration{0});
+      // Never shown before one period has passed; never more than two periods ahead
+      // unless frames asked faster than the display.
+      QVERIFY(slot.display_ns >= now + timing.period_ns());
+      QVERIFY(slot.display_ns <= std::max(now, last_display) + 2 * timing.period_ns());
+      last_display = slot.display_ns;
+    }
+  }
+
+  void every_profile_component_binds() {
+    QCOMPARE(interaction_profiles().size(), std::size_t{9});
+    for (const InteractionProfile& profile : interaction_profiles()) {
+      QVERIFY(find_interaction_profile(profile.path) == &profile);
+      for (const ProfileComponent& c : profile.components)
+        for (const std::string_view user : profile.user_paths) {
+          if (!c.user_path.empty() && c.user_path != user)
+            continue;
+          const std::string binding = std::string(user) + std::string(c.subpath);
+          const auto target = resolve_binding(profile, binding);
+          QVERIFY2(target && target->subpath == c.subpath, binding.c_str());
+        }
+      QVERIFY(!resolve_binding(profile, "/user/hand/left/input/no_such/click"));
+      QVERIFY(!resolve_binding(profile, "/user/foot/input/select/click"));
+    }
+    // What hello_xr suggests, profile by profile (all must bind).
+    const std::vector<std::pair<std::string, std::vector<std::string>>> hello_xr = {
+        {"/interaction_profiles/khr/simple_controller",
+         {"/user/hand/left/input/select/click", "/user/hand/right/input/grip/pose",
+          "/user/hand/left/input/menu/click", "/user/hand/right/output/haptic"}},
+        {"/interaction_profiles/oculus/touch_controller",
+         {"/user/hand/left/input/squeeze/value", "/user/hand/right/input/grip/pose",
+          "/user/hand/left/input/menu/click", "/user/hand/right/output/haptic"}},
+        {"/interaction_profiles/htc/vive_controller",
+         {"/user/hand/left/input/trigger/click", "/user/hand/right/input/grip/pose",
+          "/user/hand/left/input/menu/click", "/user/hand/right/output/haptic"}},
+        {"/interaction_profiles/valve/index_controller",
+         {"/user/hand/left/input/squeeze/force", "/user/hand/right/input/grip/pose",
+          "/user/hand/left/input/b/click", "/user/hand/right/output/haptic"}},
+        {"/interaction_profiles/microsoft/motion_controller",
+         {"/user/hand/left/input/squeeze/click", "/user/hand/right/input/grip/pose",
+          "/user/hand/left/input/menu/click", "/user/hand/right/output/haptic"}}};
+    for (const auto& [name, bindings] : hello_xr) {
+      const InteractionProfile* profile = find_interaction_profile(name);
+      QVERIFY2(profile != nullptr, name.c_str());
+      for (const std::string& b : bindings)
+        QVERIFY2(resolve_binding(*profile, b), b.c_str());
+    }
+    // An identifier alone names its component: /input/trigger on the Touch is its value.
+    const auto trigger =
+        resolve_binding(*find_interaction_profile("/interaction_profiles/oculus/touch_controller"),
+                        "/user/hand/right/input/trigger");
+    QVERIFY(trigger && trigger->type == ComponentType::kFloat);
+    QVERIFY(
+        !resolve_binding(*find_interaction_profile("/interaction_profiles/oculus/touch_controller"),
+                         "/user/hand/left/input/a/click"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSimxrParts)
+#include "test_simxr_parts.moc"
