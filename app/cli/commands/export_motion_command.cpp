@@ -34,7 +34,7 @@ int run_export_motion_command(const std::vector<std::string>& raw) {
   const std::string path = *args.value().value("db");
   const std::string out = *args.value().value("out");
 
-  auto database = open_existing_database(path, /*read_only=*/true);
+  auto database = open_database_for_reading(cmd, path);
   if (!database)
     return report_error(cmd, database.error());
   const std::string what = "trial " + std::to_string(trial) + " of " + path;
