@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string_view>
 
 #include "api.h"
@@ -87,16 +88,16 @@ XrResult query_hands(const char* function, const ActionData& action, XrPath suba
 }
 
 // The action of an XrActionStateGetInfo / XrHapticActionInfo, attached to the session and of
-// the type wanted.
+// the type wanted (any type when none is).
 XrResult find_attached_action(const char* function, std::uint64_t session, XrAction handle,
-                              bool (*type_ok)(XrActionType), ActionData** out) {
+                              std::optional<XrActionType> type, ActionData** out) {
   Action* action = runtime().actions.find(raw(handle));
   if (action == nullptr)
     return fail(XR_ERROR_HANDLE_INVALID, function, "unknown action");
   if (!is_attached_to(*action->data, session))
     return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, function,
                 "the action set of '" + action->data->name + "' is not attached to the session");
-  if (!type_ok(action->data->type))
+  if (type && action->data->type != *type)
     return fail(XR_ERROR_ACTION_TYPE_MISMATCH, function,
                 "action '" + action->data->name + "' is of another type");
   *out = action->data.get();
@@ -121,26 +122,66 @@ ActionData::State combined(const ActionData& action, const int hands[2], int cou
   return result;
 }
 
-template <typename Info>
-XrResult prepare_state(const char* function, XrSession session, const Info* info,
-                       XrStructureType info_type, bool (*type_ok)(XrActionType),
-                       ActionData::State* state) {
-  Session* s = nullptr;
-  if (const XrResult r = find_session(function, session, &s); XR_FAILED(r))
-    return r;
-  if (!has_type(info, info_type))
-    return fail(XR_ERROR_VALIDATION_FAILURE, function, "not an XrActionStateGetInfo");
+// An action state getter: the structures' and the action's types, the asked hands' state
+// combined, then fill(out, state) writes the type's own fields.
+template <typename Out, typename Fill>
+XrResult get_action_state(const char* function, XrSession session, const XrActionStateGetInfo* info,
+                          Out* out, XrStructureType out_type, XrActionType action_type,
+                          Fill&& fill) {
+  return guarded(function, [&]() -> XrResult {
+    std::lock_guard lock(runtime().mutex);
+    if (!has_type(out, out_type))
+      return fail(XR_ERROR_VALIDATION_FAILURE, function, "the state has the wrong structure type");
+    Session* s = nullptr;
+    if (const XrResult r = find_session(function, session, &s); XR_FAILED(r))
+      return r;
+    if (!has_type(info, XR_TYPE_ACTION_STATE_GET_INFO))
+      return fail(XR_ERROR_VALIDATION_FAILURE, function, "not an XrActionStateGetInfo");
+    ActionData* action = nullptr;
+    if (const XrResult r =
+            find_attached_action(function, raw(session), info->action, action_type, &action);
+        XR_FAILED(r))
+      return r;
+    int hands[2] = {-1, -1}, count = 0;
+    if (const XrResult r = query_hands(function, *action, info->subactionPath, hands, &count);
+        XR_FAILED(r))
+      return r;
+    const ActionData::State state = combined(*action, hands, count);
+    fill(*out, state);
+    out->isActive = state.active ? XR_TRUE : XR_FALSE;
+    return XR_SUCCESS;
+  });
+}
+
+// The session, the vibration action and the hands an XrHapticActionInfo names.
+struct HapticTarget {
+  Session* session = nullptr;
   ActionData* action = nullptr;
-  if (const XrResult r =
-          find_attached_action(function, raw(session), info->action, type_ok, &action);
+  int hands[2] = {-1, -1};
+  int count = 0;
+};
+
+XrResult find_haptic_target(const char* function, XrSession session, const XrHapticActionInfo* info,
+                            HapticTarget* out) {
+  if (const XrResult r = find_session(function, session, &out->session); XR_FAILED(r))
+    return r;
+  if (!has_type(info, XR_TYPE_HAPTIC_ACTION_INFO))
+    return fail(XR_ERROR_VALIDATION_FAILURE, function, "not an XrHapticActionInfo");
+  if (const XrResult r = find_attached_action(function, raw(session), info->action,
+                                              XR_ACTION_TYPE_VIBRATION_OUTPUT, &out->action);
       XR_FAILED(r))
     return r;
-  int hands[2] = {-1, -1}, count = 0;
-  if (const XrResult r = query_hands(function, *action, info->subactionPath, hands, &count);
-      XR_FAILED(r))
-    return r;
-  *state = combined(*action, hands, count);
-  return XR_SUCCESS;
+  return query_hands(function, *out->action, info->subactionPath, out->hands, &out->count);
+}
+
+// write(user path) for each of the target's hands that has a bound haptic output.
+template <typename Write>
+void for_each_bound_hand(const HapticTarget& target, Write&& write) {
+  for (int i = 0; i < target.count; ++i) {
+    const int hand = target.hands[i];
+    if (hand >= 0 && !target.action->bound[static_cast<std::size_t>(hand)].empty())
+      write(hand == 0 ? "/user/hand/left" : "/user/hand/right");
+  }
 }
 
 std::string component_label(std::string_view subpath) {
@@ -474,79 +515,38 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
 
 XrResult xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
                                  XrActionStateBoolean* state) {
-  return guarded(__func__, [&]() -> XrResult {
-    std::lock_guard lock(runtime().mutex);
-    if (!has_type(state, XR_TYPE_ACTION_STATE_BOOLEAN))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateBoolean");
-    ActionData::State s;
-    const XrResult r = prepare_state(
-        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
-        [](XrActionType t) { return t == XR_ACTION_TYPE_BOOLEAN_INPUT; }, &s);
-    if (XR_FAILED(r))
-      return r;
-    state->currentState = s.boolean ? XR_TRUE : XR_FALSE;
-    state->changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
-    state->lastChangeTime = s.last_change;
-    state->isActive = s.active ? XR_TRUE : XR_FALSE;
-    return XR_SUCCESS;
-  });
+  return get_action_state(__func__, session, info, state, XR_TYPE_ACTION_STATE_BOOLEAN,
+                          XR_ACTION_TYPE_BOOLEAN_INPUT, [](auto& out, const ActionData::State& s) {
+                            out.currentState = s.boolean ? XR_TRUE : XR_FALSE;
+                            out.changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
+                            out.lastChangeTime = s.last_change;
+                          });
 }
 
 XrResult xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info,
                                XrActionStateFloat* state) {
-  return guarded(__func__, [&]() -> XrResult {
-    std::lock_guard lock(runtime().mutex);
-    if (!has_type(state, XR_TYPE_ACTION_STATE_FLOAT))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateFloat");
-    ActionData::State s;
-    const XrResult r = prepare_state(
-        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
-        [](XrActionType t) { return t == XR_ACTION_TYPE_FLOAT_INPUT; }, &s);
-    if (XR_FAILED(r))
-      return r;
-    state->currentState = s.value;
-    state->changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
-    state->lastChangeTime = s.last_change;
-    state->isActive = s.active ? XR_TRUE : XR_FALSE;
-    return XR_SUCCESS;
-  });
+  return get_action_state(__func__, session, info, state, XR_TYPE_ACTION_STATE_FLOAT,
+                          XR_ACTION_TYPE_FLOAT_INPUT, [](auto& out, const ActionData::State& s) {
+                            out.currentState = s.value;
+                            out.changedSinceLastSync = s.changed ? XR_TRUE : XR_FALSE;
+                            out.lastChangeTime = s.last_change;
+                          });
 }
 
 XrResult xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info,
                                   XrActionStateVector2f* state) {
-  return guarded(__func__, [&]() -> XrResult {
-    std::lock_guard lock(runtime().mutex);
-    if (!has_type(state, XR_TYPE_ACTION_STATE_VECTOR2F))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStateVector2f");
-    ActionData::State s;
-    const XrResult r = prepare_state(
-        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
-        [](XrActionType t) { return t == XR_ACTION_TYPE_VECTOR2F_INPUT; }, &s);
-    if (XR_FAILED(r))
-      return r;
-    state->currentState = XrVector2f{0.0f, 0.0f};  // the thumbsticks rest
-    state->changedSinceLastSync = XR_FALSE;
-    state->lastChangeTime = s.last_change;
-    state->isActive = s.active ? XR_TRUE : XR_FALSE;
-    return XR_SUCCESS;
-  });
+  return get_action_state(__func__, session, info, state, XR_TYPE_ACTION_STATE_VECTOR2F,
+                          XR_ACTION_TYPE_VECTOR2F_INPUT, [](auto& out, const ActionData::State& s) {
+                            out.currentState = XrVector2f{0.0f, 0.0f};  // the thumbsticks rest
+                            out.changedSinceLastSync = XR_FALSE;
+                            out.lastChangeTime = s.last_change;
+                          });
 }
 
 XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info,
                               XrActionStatePose* state) {
-  return guarded(__func__, [&]() -> XrResult {
-    std::lock_guard lock(runtime().mutex);
-    if (!has_type(state, XR_TYPE_ACTION_STATE_POSE))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionStatePose");
-    ActionData::State s;
-    const XrResult r = prepare_state(
-        __func__, session, info, XR_TYPE_ACTION_STATE_GET_INFO,
-        [](XrActionType t) { return t == XR_ACTION_TYPE_POSE_INPUT; }, &s);
-    if (XR_FAILED(r))
-      return r;
-    state->isActive = s.active ? XR_TRUE : XR_FALSE;
-    return XR_SUCCESS;
-  });
+  return get_action_state(__func__, session, info, state, XR_TYPE_ACTION_STATE_POSE,
+                          XR_ACTION_TYPE_POSE_INPUT, [](auto&, const ActionData::State&) {});
 }
 
 XrResult xrEnumerateBoundSourcesForAction(XrSession session,
@@ -561,8 +561,8 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session,
       return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
                   "not an XrBoundSourcesForActionEnumerateInfo");
     ActionData* action = nullptr;
-    if (const XrResult r = find_attached_action(
-            __func__, raw(session), info->action, [](XrActionType) { return true; }, &action);
+    if (const XrResult r =
+            find_attached_action(__func__, raw(session), info->action, std::nullopt, &action);
         XR_FAILED(r))
       return r;
     Instance& instance = *runtime().instance;
@@ -625,20 +625,8 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
                                const XrHapticBaseHeader* feedback) {
   return guarded(__func__, [&]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
-      return r;
-    if (!has_type(info, XR_TYPE_HAPTIC_ACTION_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticActionInfo");
-    ActionData* action = nullptr;
-    if (const XrResult r = find_attached_action(
-            __func__, raw(session), info->action,
-            [](XrActionType t) { return t == XR_ACTION_TYPE_VIBRATION_OUTPUT; }, &action);
-        XR_FAILED(r))
-      return r;
-    int hands[2] = {-1, -1}, count = 0;
-    if (const XrResult r = query_hands(__func__, *action, info->subactionPath, hands, &count);
-        XR_FAILED(r))
+    HapticTarget target;
+    if (const XrResult r = find_haptic_target(__func__, session, info, &target); XR_FAILED(r))
       return r;
     if (!has_type(feedback, XR_TYPE_HAPTIC_VIBRATION))
       return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticVibration");
@@ -647,14 +635,13 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
         !(vibration.frequency >= 0.0f) || vibration.duration < XR_MIN_HAPTIC_DURATION)
       return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
                   "amplitude outside [0, 1], a negative frequency or duration");
-    if (s->queued_state != XR_SESSION_STATE_FOCUSED)
+    if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
-      for (int i = 0; i < count; ++i)
-        if (hands[i] >= 0 && !action->bound[static_cast<std::size_t>(hands[i])].empty())
-          log->apply(monotonic_now_ns(), action->name,
-                     hands[i] == 0 ? "/user/hand/left" : "/user/hand/right", vibration.duration,
-                     vibration.frequency, vibration.amplitude);
+      for_each_bound_hand(target, [&](const char* hand) {
+        log->apply(monotonic_now_ns(), target.action->name, hand, vibration.duration,
+                   vibration.frequency, vibration.amplitude);
+      });
     return XR_SUCCESS;
   });
 }
@@ -662,28 +649,15 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
   return guarded(__func__, [&]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    HapticTarget target;
+    if (const XrResult r = find_haptic_target(__func__, session, info, &target); XR_FAILED(r))
       return r;
-    if (!has_type(info, XR_TYPE_HAPTIC_ACTION_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticActionInfo");
-    ActionData* action = nullptr;
-    if (const XrResult r = find_attached_action(
-            __func__, raw(session), info->action,
-            [](XrActionType t) { return t == XR_ACTION_TYPE_VIBRATION_OUTPUT; }, &action);
-        XR_FAILED(r))
-      return r;
-    int hands[2] = {-1, -1}, count = 0;
-    if (const XrResult r = query_hands(__func__, *action, info->subactionPath, hands, &count);
-        XR_FAILED(r))
-      return r;
-    if (s->queued_state != XR_SESSION_STATE_FOCUSED)
+    if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
-      for (int i = 0; i < count; ++i)
-        if (hands[i] >= 0 && !action->bound[static_cast<std::size_t>(hands[i])].empty())
-          log->stop(monotonic_now_ns(), action->name,
-                    hands[i] == 0 ? "/user/hand/left" : "/user/hand/right");
+      for_each_bound_hand(target, [&](const char* hand) {
+        log->stop(monotonic_now_ns(), target.action->name, hand);
+      });
     return XR_SUCCESS;
   });
 }

@@ -20,10 +20,16 @@ egoreach_add_test(test_simxr_hello_xr SOURCES test_simxr_hello_xr.cpp LIBRARIES 
 target_compile_definitions(test_simxr_hello_xr PRIVATE ${simxr_test_definitions})
 add_dependencies(test_simxr_hello_xr egoreach_simxr egoreach_test_vidmode_shim)
 
+# The tests' OpenXR client through the standard loader (also the runtime's benchmark's).
+add_library(egoreach_simxr_test_client STATIC xr_test_client.cpp)
+target_include_directories(egoreach_simxr_test_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(egoreach_simxr_test_client PUBLIC OpenXR::openxr_loader OpenXR::headers)
+egoreach_target_warnings(egoreach_simxr_test_client)
+target_compile_options(egoreach_simxr_test_client PRIVATE -Wno-missing-field-initializers)
+
 egoreach_add_test(test_simxr_client
-  SOURCES test_simxr_client.cpp xr_test_client.cpp gl_test_context.cpp
-  LIBRARIES egoreach::core OpenXR::openxr_loader OpenXR::headers OpenGL::OpenGL OpenGL::GLX
-            X11::X11 Qt6::Gui
+  SOURCES test_simxr_client.cpp gl_test_context.cpp
+  LIBRARIES egoreach::core egoreach_simxr_test_client OpenGL::OpenGL OpenGL::GLX X11::X11 Qt6::Gui
   LABEL xr XVFB)
 target_compile_definitions(test_simxr_client PRIVATE ${simxr_test_definitions}
   XR_USE_PLATFORM_XLIB XR_USE_GRAPHICS_API_OPENGL)
