@@ -196,26 +196,26 @@ std::string component_label(std::string_view subpath) {
 
 XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info,
                            XrActionSet* set) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     if (find_instance(instance) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(info, XR_TYPE_ACTION_SET_CREATE_INFO) || set == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionSetCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrActionSetCreateInfo");
     if (info->actionSetName[0] == '\0')
-      return fail(XR_ERROR_NAME_INVALID, __func__, "empty actionSetName");
+      return fail(XR_ERROR_NAME_INVALID, where, "empty actionSetName");
     if (!is_valid_name(info->actionSetName))
-      return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionSetName is not [a-z0-9-_.]+");
+      return fail(XR_ERROR_PATH_FORMAT_INVALID, where, "actionSetName is not [a-z0-9-_.]+");
     if (!is_valid_localized_name(info->localizedActionSetName))
-      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, __func__, "empty localizedActionSetName");
+      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, where, "empty localizedActionSetName");
     for (const std::uint64_t handle : rt.action_sets.handles()) {
       const ActionSet& other = *rt.action_sets.find(handle);
       if (other.name == info->actionSetName)
-        return fail(XR_ERROR_NAME_DUPLICATED, __func__,
+        return fail(XR_ERROR_NAME_DUPLICATED, where,
                     "an action set named '" + other.name + "' exists");
       if (other.localized_name == info->localizedActionSetName)
-        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, __func__,
+        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, where,
                     "an action set localized '" + other.localized_name + "' exists");
     }
     auto created = std::make_unique<ActionSet>();
@@ -228,11 +228,11 @@ XrResult xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* inf
 }
 
 XrResult xrDestroyActionSet(XrActionSet set) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     if (rt.action_sets.find(raw(set)) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action set");
     // Its actions go with it; their data stays with the action spaces that use it.
     rt.actions.erase_if([&](const Action& action) { return action.data->set == raw(set); });
     rt.action_sets.erase(raw(set));
@@ -241,46 +241,46 @@ XrResult xrDestroyActionSet(XrActionSet set) {
 }
 
 XrResult xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrAction* action) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     ActionSet* parent = rt.action_sets.find(raw(set));
     if (parent == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action set");
     if (!has_type(info, XR_TYPE_ACTION_CREATE_INFO) || action == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrActionCreateInfo");
     if (!parent->attached_to.empty())
-      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, where,
                   "action set '" + parent->name + "' is attached");
     if (info->actionName[0] == '\0')
-      return fail(XR_ERROR_NAME_INVALID, __func__, "empty actionName");
+      return fail(XR_ERROR_NAME_INVALID, where, "empty actionName");
     if (!is_valid_name(info->actionName))
-      return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__, "actionName is not [a-z0-9-_.]+");
+      return fail(XR_ERROR_PATH_FORMAT_INVALID, where, "actionName is not [a-z0-9-_.]+");
     if (!is_valid_localized_name(info->localizedActionName))
-      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, __func__, "empty localizedActionName");
+      return fail(XR_ERROR_LOCALIZED_NAME_INVALID, where, "empty localizedActionName");
     if (!is_action_type(info->actionType))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown action type");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "unknown action type");
     if (info->countSubactionPaths > 0 && info->subactionPaths == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null subactionPaths");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null subactionPaths");
     std::vector<XrPath> subactions;
     for (std::uint32_t i = 0; i < info->countSubactionPaths; ++i) {
       const XrPath path = info->subactionPaths[i];
       const std::string* text = rt.instance->paths.find(path);
       if (text == nullptr)
-        return fail(XR_ERROR_PATH_INVALID, __func__, "unknown subaction path");
+        return fail(XR_ERROR_PATH_INVALID, where, "unknown subaction path");
       if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *text) ==
               std::end(kTopLevelPaths) ||
           std::find(subactions.begin(), subactions.end(), path) != subactions.end())
-        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+        return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     "subaction path " + *text + " is not a top-level user path, or repeated");
       subactions.push_back(path);
     }
     for (const auto& other : parent->actions) {
       if (other->name == info->actionName)
-        return fail(XR_ERROR_NAME_DUPLICATED, __func__,
+        return fail(XR_ERROR_NAME_DUPLICATED, where,
                     "an action named '" + other->name + "' exists");
       if (other->localized_name == info->localizedActionName)
-        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, __func__,
+        return fail(XR_ERROR_LOCALIZED_NAME_DUPLICATED, where,
                     "an action localized '" + other->localized_name + "' exists");
     }
     auto data = std::make_shared<ActionData>();
@@ -298,12 +298,12 @@ XrResult xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrActio
 }
 
 XrResult xrDestroyAction(XrAction action) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Action* found = rt.actions.find(raw(action));
     if (found == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action");
     rt.actions.erase(raw(action));  // the set keeps its data: bindings and spaces still work
     return XR_SUCCESS;
   });
@@ -311,42 +311,42 @@ XrResult xrDestroyAction(XrAction action) {
 
 XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
                                              const XrInteractionProfileSuggestedBinding* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(info, XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+      return fail(XR_ERROR_VALIDATION_FAILURE, where,
                   "not an XrInteractionProfileSuggestedBinding");
     if (info->countSuggestedBindings == 0 || info->suggestedBindings == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "no suggested bindings");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "no suggested bindings");
     const std::string* profile_path = live->paths.find(info->interactionProfile);
     if (profile_path == nullptr)
-      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown interaction profile path");
+      return fail(XR_ERROR_PATH_INVALID, where, "unknown interaction profile path");
     const InteractionProfile* profile = find_interaction_profile(*profile_path);
     if (profile == nullptr)
-      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+      return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                   "interaction profile " + *profile_path + " is not one the runtime knows");
     std::vector<SuggestedBinding> bindings;
     for (std::uint32_t i = 0; i < info->countSuggestedBindings; ++i) {
       const XrActionSuggestedBinding& b = info->suggestedBindings[i];
       const Action* action = rt.actions.find(raw(b.action));
       if (action == nullptr)
-        return fail(XR_ERROR_HANDLE_INVALID, __func__,
+        return fail(XR_ERROR_HANDLE_INVALID, where,
                     "binding " + std::to_string(i) + ": unknown action");
       const std::string* path = live->paths.find(b.binding);
       if (path == nullptr)
-        return fail(XR_ERROR_PATH_INVALID, __func__,
+        return fail(XR_ERROR_PATH_INVALID, where,
                     "binding " + std::to_string(i) + ": unknown path");
       if (!resolve_binding(*profile, *path))
-        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+        return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     *path + " is not a component of " + *profile_path);
       bindings.push_back(SuggestedBinding{action->data, *path});
     }
     if (live->any_attached)
-      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, where,
                   "action sets are attached to a session");
     live->suggested[*profile_path] = std::move(bindings);  // replaces earlier suggestions
     return XR_SUCCESS;
@@ -354,21 +354,21 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
 }
 
 XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO) || info->countActionSets == 0 ||
         info->actionSets == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+      return fail(XR_ERROR_VALIDATION_FAILURE, where,
                   "not an XrSessionActionSetsAttachInfo with action sets");
     for (std::uint32_t i = 0; i < info->countActionSets; ++i)
       if (rt.action_sets.find(raw(info->actionSets[i])) == nullptr)
-        return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+        return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action set");
     if (!s->attached_sets.empty())
-      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, __func__,
+      return fail(XR_ERROR_ACTIONSETS_ALREADY_ATTACHED, where,
                   "the session's action sets are attached already");
     Instance& instance = *rt.instance;
     for (std::uint32_t i = 0; i < info->countActionSets; ++i) {
@@ -417,22 +417,22 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
 
 XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
                                         XrInteractionProfileState* state) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(state, XR_TYPE_INTERACTION_PROFILE_STATE))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrInteractionProfileState");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrInteractionProfileState");
     if (s->attached_sets.empty())
-      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__, "no action sets attached");
+      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, where, "no action sets attached");
     Instance& instance = *runtime().instance;
     const std::string* path = instance.paths.find(top_level);
     if (path == nullptr)
-      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown path");
+      return fail(XR_ERROR_PATH_INVALID, where, "unknown path");
     if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *path) ==
         std::end(kTopLevelPaths))
-      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__, *path + " is not a top-level user path");
+      return fail(XR_ERROR_PATH_UNSUPPORTED, where, *path + " is not a top-level user path");
     state->interactionProfile = hand_index(instance, top_level) >= 0 && !s->profile.empty()
                                     ? *instance.paths.intern(s->profile)
                                     : XR_NULL_PATH;
@@ -441,34 +441,34 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
 }
 
 XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_ACTIONS_SYNC_INFO) ||
         (info->countActiveActionSets > 0 && info->activeActionSets == nullptr))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionsSyncInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrActionsSyncInfo");
     std::vector<std::pair<ActionSet*, XrPath>> active;
     for (std::uint32_t i = 0; i < info->countActiveActionSets; ++i) {
       const XrActiveActionSet& a = info->activeActionSets[i];
       ActionSet* set = rt.action_sets.find(raw(a.actionSet));
       if (set == nullptr)
-        return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action set");
+        return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action set");
       if (std::find(set->attached_to.begin(), set->attached_to.end(), raw(session)) ==
           set->attached_to.end())
-        return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__,
+        return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, where,
                     "action set '" + set->name + "' is not attached to the session");
       if (a.subactionPath != XR_NULL_PATH) {
         if (rt.instance->paths.find(a.subactionPath) == nullptr)
-          return fail(XR_ERROR_PATH_INVALID, __func__, "unknown subaction path");
+          return fail(XR_ERROR_PATH_INVALID, where, "unknown subaction path");
         const bool used = std::any_of(set->actions.begin(), set->actions.end(), [&](const auto& d) {
           return std::find(d->subaction_paths.begin(), d->subaction_paths.end(), a.subactionPath) !=
                  d->subaction_paths.end();
         });
         if (!used)
-          return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+          return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                       "no action of set '" + set->name + "' has that subaction path");
       }
       active.emplace_back(set, a.subactionPath);
@@ -552,17 +552,17 @@ XrResult xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* inf
 XrResult xrEnumerateBoundSourcesForAction(XrSession session,
                                           const XrBoundSourcesForActionEnumerateInfo* info,
                                           uint32_t capacity, uint32_t* count, XrPath* sources) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+      return fail(XR_ERROR_VALIDATION_FAILURE, where,
                   "not an XrBoundSourcesForActionEnumerateInfo");
     ActionData* action = nullptr;
     if (const XrResult r =
-            find_attached_action(__func__, raw(session), info->action, std::nullopt, &action);
+            find_attached_action(where, raw(session), info->action, std::nullopt, &action);
         XR_FAILED(r))
       return r;
     Instance& instance = *runtime().instance;
@@ -571,7 +571,7 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session,
       for (const std::string& component : action->bound[static_cast<std::size_t>(hand)])
         paths.push_back(*instance.paths.intern(
             (hand == 0 ? "/user/hand/left" : "/user/hand/right") + component));
-    return two_call(__func__, capacity, count, sources, static_cast<std::uint32_t>(paths.size()),
+    return two_call(where, capacity, count, sources, static_cast<std::uint32_t>(paths.size()),
                     [&](XrPath& path, std::uint32_t i) {
                       path = paths[i];
                       return true;
@@ -582,29 +582,28 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session,
 XrResult xrGetInputSourceLocalizedName(XrSession session,
                                        const XrInputSourceLocalizedNameGetInfo* info,
                                        uint32_t capacity, uint32_t* count, char* buffer) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
-                  "not an XrInputSourceLocalizedNameGetInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrInputSourceLocalizedNameGetInfo");
     const XrInputSourceLocalizedNameFlags all =
         XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT |
         XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT |
         XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT;
     if (info->whichComponents == 0 || (info->whichComponents & ~all) != 0)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "whichComponents");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "whichComponents");
     if (s->attached_sets.empty())
-      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, __func__, "no action sets attached");
+      return fail(XR_ERROR_ACTIONSET_NOT_ATTACHED, where, "no action sets attached");
     const std::string* path = runtime().instance->paths.find(info->sourcePath);
     if (path == nullptr)
-      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown source path");
+      return fail(XR_ERROR_PATH_INVALID, where, "unknown source path");
     const bool left = path->starts_with("/user/hand/left/");
     const bool right = path->starts_with("/user/hand/right/");
     if (!left && !right)
-      return fail(XR_ERROR_PATH_UNSUPPORTED, __func__, *path + " is not a bound source");
+      return fail(XR_ERROR_PATH_UNSUPPORTED, where, *path + " is not a bound source");
     std::string name;
     const auto add = [&](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
     if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT) != 0)
@@ -613,7 +612,7 @@ XrResult xrGetInputSourceLocalizedName(XrSession session,
       add("Simulated Controller");
     if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT) != 0)
       add(component_label(std::string_view(*path).substr(left ? 15 : 16)));
-    return two_call(__func__, capacity, count, buffer, static_cast<std::uint32_t>(name.size() + 1),
+    return two_call(where, capacity, count, buffer, static_cast<std::uint32_t>(name.size() + 1),
                     [&](char& c, std::uint32_t i) {
                       c = i < name.size() ? name[i] : '\0';
                       return true;
@@ -623,17 +622,17 @@ XrResult xrGetInputSourceLocalizedName(XrSession session,
 
 XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
                                const XrHapticBaseHeader* feedback) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     HapticTarget target;
-    if (const XrResult r = find_haptic_target(__func__, session, info, &target); XR_FAILED(r))
+    if (const XrResult r = find_haptic_target(where, session, info, &target); XR_FAILED(r))
       return r;
     if (!has_type(feedback, XR_TYPE_HAPTIC_VIBRATION))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrHapticVibration");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrHapticVibration");
     const auto& vibration = *reinterpret_cast<const XrHapticVibration*>(feedback);
     if (!(vibration.amplitude >= 0.0f && vibration.amplitude <= 1.0f) ||
         !(vibration.frequency >= 0.0f) || vibration.duration < XR_MIN_HAPTIC_DURATION)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+      return fail(XR_ERROR_VALIDATION_FAILURE, where,
                   "amplitude outside [0, 1], a negative frequency or duration");
     if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;
@@ -647,10 +646,10 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
 }
 
 XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     HapticTarget target;
-    if (const XrResult r = find_haptic_target(__func__, session, info, &target); XR_FAILED(r))
+    if (const XrResult r = find_haptic_target(where, session, info, &target); XR_FAILED(r))
       return r;
     if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;

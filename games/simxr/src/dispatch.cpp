@@ -34,9 +34,9 @@ PFN_xrVoidFunction find(const Entry (&table)[N], const char* name) {
 
 XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name,
                                PFN_xrVoidFunction* function) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     if (name == nullptr || function == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null name or function pointer");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null name or function pointer");
     *function = nullptr;
     std::lock_guard lock(runtime().mutex);
     if (PFN_xrVoidFunction global = find(kGlobal, name)) {
@@ -44,11 +44,11 @@ XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name,
       return XR_SUCCESS;
     }
     if (instance == XR_NULL_HANDLE)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__,
+      return fail(XR_ERROR_HANDLE_INVALID, where,
                   std::string(name) + " needs an instance (XR_NULL_HANDLE given)");
     const Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     PFN_xrVoidFunction found = find(kCore, name);
     if (found == nullptr && live->opengl)
       found = find(kOpenGL, name);

@@ -143,33 +143,33 @@ void dump_frame(Session& session, const XrFrameEndInfo& end) {
 }  // namespace
 
 XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameState* state) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     Runtime& rt = runtime();
     std::unique_lock lock(rt.mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if ((info != nullptr && info->type != XR_TYPE_FRAME_WAIT_INFO) ||
         !has_type(state, XR_TYPE_FRAME_STATE))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrFrameWaitInfo / XrFrameState");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrFrameWaitInfo / XrFrameState");
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     // A frame waited for and not yet begun: block until another thread begins it.
     rt.frame_begun.wait(lock, [&] {
       s = rt.sessions.find(raw(session));
       return s == nullptr || s->lost || !s->running || s->waits_not_begun == 0;
     });
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     const FrameSlot slot = s->timing->next(monotonic_now_ns());
     const XrDuration period = s->timing->period_ns();
     ++s->waits_not_begun;
     lock.unlock();
     sleep_until_ns(slot.wake_ns);
     lock.lock();
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     state->predictedDisplayTime = slot.display_ns;
     state->predictedDisplayPeriod = period;
@@ -191,17 +191,17 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
 }
 
 XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (info != nullptr && info->type != XR_TYPE_FRAME_BEGIN_INFO)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrFrameBeginInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrFrameBeginInfo");
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     if (s->waits_not_begun == 0)
-      return fail(XR_ERROR_CALL_ORDER_INVALID, __func__, "no xrWaitFrame before xrBeginFrame");
+      return fail(XR_ERROR_CALL_ORDER_INVALID, where, "no xrWaitFrame before xrBeginFrame");
     --s->waits_not_begun;
     runtime().frame_begun.notify_all();
     if (s->frame_begun)
@@ -212,56 +212,55 @@ XrResult xrBeginFrame(XrSession session, const XrFrameBeginInfo* info) {
 }
 
 XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_FRAME_END_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrFrameEndInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrFrameEndInfo");
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     if (!s->frame_begun)
-      return fail(XR_ERROR_CALL_ORDER_INVALID, __func__, "xrEndFrame without xrBeginFrame");
+      return fail(XR_ERROR_CALL_ORDER_INVALID, where, "xrEndFrame without xrBeginFrame");
     if (info->displayTime <= 0)
-      return fail(XR_ERROR_TIME_INVALID, __func__,
-                  "displayTime " + std::to_string(info->displayTime));
+      return fail(XR_ERROR_TIME_INVALID, where, "displayTime " + std::to_string(info->displayTime));
     if (!is_known_blend_mode(info->environmentBlendMode))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown environment blend mode");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "unknown environment blend mode");
     if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE)
-      return fail(XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED, __func__, "only OPAQUE");
+      return fail(XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED, where, "only OPAQUE");
     if (info->layerCount > XR_MIN_COMPOSITION_LAYERS_SUPPORTED)
-      return fail(XR_ERROR_LAYER_LIMIT_EXCEEDED, __func__,
+      return fail(XR_ERROR_LAYER_LIMIT_EXCEEDED, where,
                   std::to_string(info->layerCount) + " layers, at most 16");
     if (info->layerCount > 0 && info->layers == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null layers");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null layers");
     for (std::uint32_t i = 0; i < info->layerCount; ++i) {
       const XrCompositionLayerBaseHeader* layer = info->layers[i];
       if (layer == nullptr)
-        return fail(XR_ERROR_LAYER_INVALID, __func__, "a null layer");
+        return fail(XR_ERROR_LAYER_INVALID, where, "a null layer");
       const Space* space = rt.spaces.find(raw(layer->space));
       if (space == nullptr || space->session != raw(session))
-        return fail(XR_ERROR_HANDLE_INVALID, __func__, "a layer's space is unknown");
+        return fail(XR_ERROR_HANDLE_INVALID, where, "a layer's space is unknown");
       if (layer->type == XR_TYPE_COMPOSITION_LAYER_PROJECTION) {
         const XrResult r =
-            check_projection(__func__, raw(session), *rt.instance,
+            check_projection(where, raw(session), *rt.instance,
                              *reinterpret_cast<const XrCompositionLayerProjection*>(layer));
         if (XR_FAILED(r))
           return r;
       } else if (layer->type == XR_TYPE_COMPOSITION_LAYER_QUAD) {
         const auto& quad = *reinterpret_cast<const XrCompositionLayerQuad*>(layer);
         Swapchain* swapchain = nullptr;
-        if (const XrResult r = check_sub_image(__func__, raw(session), quad.subImage, &swapchain);
+        if (const XrResult r = check_sub_image(where, raw(session), quad.subImage, &swapchain);
             XR_FAILED(r))
           return r;
         if (!is_valid_pose(quad.pose))
-          return fail(XR_ERROR_POSE_INVALID, __func__, "a quad layer's pose is invalid");
+          return fail(XR_ERROR_POSE_INVALID, where, "a quad layer's pose is invalid");
         if (!(quad.size.width > 0.0f) || !(quad.size.height > 0.0f) ||
             quad.eyeVisibility > XR_EYE_VISIBILITY_RIGHT)
-          return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "a quad layer's size or eyes");
+          return fail(XR_ERROR_VALIDATION_FAILURE, where, "a quad layer's size or eyes");
       } else {
-        return fail(XR_ERROR_LAYER_INVALID, __func__,
+        return fail(XR_ERROR_LAYER_INVALID, where,
                     "layer type " + std::to_string(layer->type) + " is not supported");
       }
     }

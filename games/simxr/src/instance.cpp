@@ -41,8 +41,8 @@ bool bounded(const char (&text)[N]) {
 
 XrResult xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count,
                                        XrApiLayerProperties* properties) {
-  return guarded(__func__, [&] {
-    return two_call(__func__, capacity, count, properties, 0,
+  return guarded(__func__, [&, where = __func__] {
+    return two_call(where, capacity, count, properties, 0,
                     [](XrApiLayerProperties&, std::uint32_t) { return true; });
   });
 }
@@ -50,10 +50,10 @@ XrResult xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count,
 XrResult xrEnumerateInstanceExtensionProperties(const char* layer_name, uint32_t capacity,
                                                 uint32_t* count,
                                                 XrExtensionProperties* properties) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     if (layer_name != nullptr)
-      return fail(XR_ERROR_API_LAYER_NOT_PRESENT, __func__, "the runtime has no layers");
-    return two_call(__func__, capacity, count, properties, std::size(kExtensions),
+      return fail(XR_ERROR_API_LAYER_NOT_PRESENT, where, "the runtime has no layers");
+    return two_call(where, capacity, count, properties, std::size(kExtensions),
                     [](XrExtensionProperties& p, std::uint32_t i) {
                       if (p.type != XR_TYPE_EXTENSION_PROPERTIES)
                         return false;
@@ -65,28 +65,28 @@ XrResult xrEnumerateInstanceExtensionProperties(const char* layer_name, uint32_t
 }
 
 XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     if (!has_type(info, XR_TYPE_INSTANCE_CREATE_INFO) || instance == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrInstanceCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrInstanceCreateInfo");
     const XrApplicationInfo& app = info->applicationInfo;
     if (!bounded(app.applicationName) || !bounded(app.engineName))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "names not nul-terminated");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "names not nul-terminated");
     if (app.applicationName[0] == '\0')
-      return fail(XR_ERROR_NAME_INVALID, __func__, "empty application name");
+      return fail(XR_ERROR_NAME_INVALID, where, "empty application name");
     if (XR_VERSION_MAJOR(app.apiVersion) != 1 || XR_VERSION_MINOR(app.apiVersion) != 0)
-      return fail(XR_ERROR_API_VERSION_UNSUPPORTED, __func__,
+      return fail(XR_ERROR_API_VERSION_UNSUPPORTED, where,
                   "the runtime implements OpenXR 1.0, the application asked for " +
                       std::to_string(XR_VERSION_MAJOR(app.apiVersion)) + "." +
                       std::to_string(XR_VERSION_MINOR(app.apiVersion)));
     if (info->createFlags != 0)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "createFlags must be 0");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "createFlags must be 0");
     auto created = std::make_unique<Instance>();
     created->application_name = app.applicationName;
     for (std::uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
       const char* name =
           info->enabledExtensionNames != nullptr ? info->enabledExtensionNames[i] : nullptr;
       if (name == nullptr)
-        return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null extension name");
+        return fail(XR_ERROR_VALIDATION_FAILURE, where, "null extension name");
       const std::string_view n(name);
       if (n == XR_KHR_OPENGL_ENABLE_EXTENSION_NAME)
         created->opengl = true;
@@ -97,27 +97,26 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance
       else if (n == XR_EGOREACH_SIMULATED_PATIENT_EXTENSION_NAME)
         created->patient = true;
       else
-        return fail(XR_ERROR_EXTENSION_NOT_PRESENT, __func__,
-                    "unknown extension " + std::string(n));
+        return fail(XR_ERROR_EXTENSION_NOT_PRESENT, where, "unknown extension " + std::string(n));
     }
     auto settings = read_settings([](const char* name) { return std::getenv(name); });
     if (!settings)
-      return fail(XR_ERROR_INITIALIZATION_FAILED, __func__, settings.error());
+      return fail(XR_ERROR_INITIALIZATION_FAILED, where, settings.error());
     created->settings = std::move(settings).value();
     // A motion file that cannot be read fails here, before the application goes further.
     auto poses = make_pose_source(created->settings);
     if (!poses)
-      return fail(XR_ERROR_INITIALIZATION_FAILED, __func__, poses.error());
+      return fail(XR_ERROR_INITIALIZATION_FAILED, where, poses.error());
     created->spare_poses = std::move(poses).value();
 
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     if (rt.instance != nullptr)
-      return fail(XR_ERROR_LIMIT_REACHED, __func__, "one instance at a time");
+      return fail(XR_ERROR_LIMIT_REACHED, where, "one instance at a time");
     if (created->settings.haptics_log) {
       auto log = HapticsLog::open(*created->settings.haptics_log);
       if (!log)
-        return fail(XR_ERROR_INITIALIZATION_FAILED, __func__, log.error());
+        return fail(XR_ERROR_INITIALIZATION_FAILED, where, log.error());
       rt.haptics_log = std::move(log).value();
     }
     if (created->settings.dump_dir)
@@ -130,13 +129,13 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance
 }
 
 XrResult xrDestroyInstance(XrInstance instance) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::unique_ptr<ImageDump> dump;
     {
       std::lock_guard lock(runtime().mutex);
       Runtime& rt = runtime();
       if (find_instance(instance) == nullptr)
-        return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+        return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
       for (const std::uint64_t handle : rt.sessions.handles())
         destroy_session_objects(handle);
       rt.actions.clear();
@@ -153,12 +152,12 @@ XrResult xrDestroyInstance(XrInstance instance) {
 }
 
 XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* properties) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     if (find_instance(instance) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(properties, XR_TYPE_INSTANCE_PROPERTIES))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrInstanceProperties");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrInstanceProperties");
     properties->runtimeVersion = XR_MAKE_VERSION(0, 1, 0);
     copy_name(properties->runtimeName, sizeof properties->runtimeName,
               "EgoReach simulated runtime");
@@ -167,13 +166,13 @@ XrResult xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* prop
 }
 
 XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(event, XR_TYPE_EVENT_DATA_BUFFER))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrEventDataBuffer");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrEventDataBuffer");
     if (live->events.empty())
       return XR_EVENT_UNAVAILABLE;
     *event = live->events.front();
@@ -189,12 +188,12 @@ XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
 
 XrResult xrResultToString(XrInstance instance, XrResult value,
                           char buffer[XR_MAX_RESULT_STRING_SIZE]) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     if (find_instance(instance) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (buffer == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null buffer");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null buffer");
     copy_name(buffer, XR_MAX_RESULT_STRING_SIZE, result_name(value));
     return XR_SUCCESS;
   });
@@ -202,12 +201,12 @@ XrResult xrResultToString(XrInstance instance, XrResult value,
 
 XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,
                                  char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     if (find_instance(instance) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (buffer == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null buffer");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null buffer");
     std::string name;
     switch (value) {
 #define SIMXR_TYPE_NAME(type_name, type_value) \
@@ -228,17 +227,17 @@ XrResult xrStructureTypeToString(XrInstance instance, XrStructureType value,
 }
 
 XrResult xrStringToPath(XrInstance instance, const char* text, XrPath* path) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (text == nullptr || path == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null string or path");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null string or path");
     const std::size_t length = strnlen(text, XR_MAX_PATH_LENGTH);
     const auto atom = live->paths.intern(std::string_view(text, length));
     if (!atom || length >= XR_MAX_PATH_LENGTH)
-      return fail(XR_ERROR_PATH_FORMAT_INVALID, __func__,
+      return fail(XR_ERROR_PATH_FORMAT_INVALID, where,
                   "'" + std::string(text, std::min<std::size_t>(length, 60)) +
                       "' is not a well-formed path");
     *path = *atom;
@@ -248,15 +247,15 @@ XrResult xrStringToPath(XrInstance instance, const char* text, XrPath* path) {
 
 XrResult xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uint32_t* count,
                         char* buffer) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     const std::string* text = live->paths.find(path);
     if (text == nullptr)
-      return fail(XR_ERROR_PATH_INVALID, __func__, "unknown path " + std::to_string(path));
-    return two_call(__func__, capacity, count, buffer, static_cast<std::uint32_t>(text->size() + 1),
+      return fail(XR_ERROR_PATH_INVALID, where, "unknown path " + std::to_string(path));
+    return two_call(where, capacity, count, buffer, static_cast<std::uint32_t>(text->size() + 1),
                     [&](char& c, std::uint32_t i) {
                       c = i < text->size() ? (*text)[i] : '\0';
                       return true;

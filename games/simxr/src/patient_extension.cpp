@@ -23,31 +23,30 @@ glm::vec3 to_glm(const XrVector3f& v) {
 
 XrResult xrSetSimulatedPatientSceneEGOREACH(XrSession session,
                                             const XrSimulatedPatientSceneEGOREACH* scene) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(scene, XR_TYPE_SIMULATED_PATIENT_SCENE_EGOREACH))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSimulatedPatientSceneEGOREACH");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSimulatedPatientSceneEGOREACH");
     const Space* space = runtime().spaces.find(raw(scene->space));
     if (space == nullptr || space->session != raw(session))
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown space");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown space");
     if (scene->time <= 0)
-      return fail(XR_ERROR_TIME_INVALID, __func__, "time " + std::to_string(scene->time));
+      return fail(XR_ERROR_TIME_INVALID, where, "time " + std::to_string(scene->time));
     if (!finite(scene->targetPosition) || !finite(scene->displayedHandPosition) ||
         !finite(scene->yesButtonPosition) || !finite(scene->noButtonPosition) ||
         !std::isfinite(scene->questionGainDb) || !(scene->targetRadius >= 0.0f))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
-                  "a value is not finite, or the radius < 0");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "a value is not finite, or the radius < 0");
     PatientScene seen;
     if (scene->reachingHand != XR_NULL_PATH) {
       const Instance& instance = *runtime().instance;
       if (instance.paths.find(scene->reachingHand) == nullptr)
-        return fail(XR_ERROR_PATH_INVALID, __func__, "unknown reachingHand path");
+        return fail(XR_ERROR_PATH_INVALID, where, "unknown reachingHand path");
       const int hand = hand_index(instance, scene->reachingHand);
       if (hand < 0)
-        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+        return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     "reachingHand must be /user/hand/left or /user/hand/right");
       seen.hand = hand == 0 ? task::Handedness::kLeft : task::Handedness::kRight;
     }
@@ -77,13 +76,13 @@ XrResult xrSetSimulatedPatientSceneEGOREACH(XrSession session,
 
 XrResult xrGetSimulatedPatientAnswerEGOREACH(XrSession session,
                                              XrSimulatedPatientAnswerStateEGOREACH* answer) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(answer, XR_TYPE_SIMULATED_PATIENT_ANSWER_STATE_EGOREACH))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+      return fail(XR_ERROR_VALIDATION_FAILURE, where,
                   "not an XrSimulatedPatientAnswerStateEGOREACH");
     const auto given = s->poses->answer();
     answer->questionSerial = given ? given->question_serial : 0;

@@ -68,28 +68,28 @@ const XrGraphicsBindingOpenGLXlibKHR* find_opengl_binding(const void* next) {
 }  // namespace
 
 XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, XrSession* session) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Instance* live = find_instance(instance);
     if (live == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(info, XR_TYPE_SESSION_CREATE_INFO) || session == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSessionCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSessionCreateInfo");
     if (info->systemId != kSystemId)
-      return fail(XR_ERROR_SYSTEM_INVALID, __func__, "unknown system");
+      return fail(XR_ERROR_SYSTEM_INVALID, where, "unknown system");
     if (info->createFlags != 0)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "createFlags must be 0");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "createFlags must be 0");
     auto created = std::make_unique<Session>();
     if (const auto* gl = find_opengl_binding(info->next)) {
       if (!live->opengl)
-        return fail(XR_ERROR_VALIDATION_FAILURE, __func__,
+        return fail(XR_ERROR_VALIDATION_FAILURE, where,
                     "an OpenGL binding without XR_KHR_opengl_enable");
       if (!live->graphics_requirements_queried)
-        return fail(XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING, __func__,
+        return fail(XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING, where,
                     "xrGetOpenGLGraphicsRequirementsKHR was not called");
       if (gl->xDisplay == nullptr || gl->glxContext == nullptr)
-        return fail(XR_ERROR_GRAPHICS_DEVICE_INVALID, __func__, "no display or GLX context");
+        return fail(XR_ERROR_GRAPHICS_DEVICE_INVALID, where, "no display or GLX context");
       created->graphics = Graphics::kOpenGL;
       created->x_display = gl->xDisplay;
       created->glx_drawable = gl->glxDrawable;
@@ -97,17 +97,17 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
     } else if (live->headless) {
       created->graphics = Graphics::kHeadless;
     } else {
-      return fail(XR_ERROR_GRAPHICS_DEVICE_INVALID, __func__,
+      return fail(XR_ERROR_GRAPHICS_DEVICE_INVALID, where,
                   "no graphics binding (and XR_MND_headless not enabled)");
     }
     if (rt.sessions.size() > 0)
-      return fail(XR_ERROR_LIMIT_REACHED, __func__, "one session at a time");
+      return fail(XR_ERROR_LIMIT_REACHED, where, "one session at a time");
     if (live->spare_poses != nullptr) {
       created->poses = std::move(live->spare_poses);
     } else {
       auto poses = make_pose_source(live->settings);
       if (!poses)
-        return fail(XR_ERROR_INITIALIZATION_FAILED, __func__, poses.error());
+        return fail(XR_ERROR_INITIALIZATION_FAILED, where, poses.error());
       created->poses = std::move(poses).value();
     }
     created->epoch_ns = monotonic_now_ns();
@@ -122,10 +122,10 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
 }
 
 XrResult xrDestroySession(XrSession session) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s, true); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s, true); XR_FAILED(r))
       return r;
     destroy_session_objects(raw(session));
     runtime().frame_begun.notify_all();
@@ -134,24 +134,24 @@ XrResult xrDestroySession(XrSession session) {
 }
 
 XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_SESSION_BEGIN_INFO))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSessionBeginInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSessionBeginInfo");
     if (s->running)
-      return fail(XR_ERROR_SESSION_RUNNING, __func__, "the session is running");
+      return fail(XR_ERROR_SESSION_RUNNING, where, "the session is running");
     if (s->seen_state != XR_SESSION_STATE_READY)
-      return fail(XR_ERROR_SESSION_NOT_READY, __func__,
+      return fail(XR_ERROR_SESSION_NOT_READY, where,
                   "the session is not READY (the application has not seen that state)");
     // A headless session ignores the view configuration (XR_MND_headless).
     if (s->graphics != Graphics::kHeadless) {
       if (!is_known_view_configuration(info->primaryViewConfigurationType))
-        return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown view configuration type");
+        return fail(XR_ERROR_VALIDATION_FAILURE, where, "unknown view configuration type");
       if (!is_supported_view_configuration(info->primaryViewConfigurationType))
-        return fail(XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED, __func__,
+        return fail(XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED, where,
                     "only XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO");
     }
     s->running = true;
@@ -169,15 +169,15 @@ XrResult xrBeginSession(XrSession session, const XrSessionBeginInfo* info) {
 }
 
 XrResult xrEndSession(XrSession session) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     if (s->seen_state != XR_SESSION_STATE_STOPPING)
-      return fail(XR_ERROR_SESSION_NOT_STOPPING, __func__,
+      return fail(XR_ERROR_SESSION_NOT_STOPPING, where,
                   "the session is not STOPPING (the application has not seen that state)");
     s->running = false;
     s->frame_begun = false;
@@ -191,13 +191,13 @@ XrResult xrEndSession(XrSession session) {
 }
 
 XrResult xrRequestExitSession(XrSession session) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!s->running)
-      return fail(XR_ERROR_SESSION_NOT_RUNNING, __func__, "the session is not running");
+      return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
     begin_stopping(raw(session), *s);
     return XR_SUCCESS;
   });

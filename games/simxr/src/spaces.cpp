@@ -110,14 +110,14 @@ XrResult find_space(const char* function, XrSpace handle, Space** space) {
 
 XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,
                                     XrReferenceSpaceType* spaces) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     constexpr XrReferenceSpaceType kTypes[] = {
         XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL, XR_REFERENCE_SPACE_TYPE_STAGE};
-    return two_call(__func__, capacity, count, spaces, 3,
+    return two_call(where, capacity, count, spaces, 3,
                     [&](XrReferenceSpaceType& type, std::uint32_t i) {
                       type = kTypes[i];
                       return true;
@@ -127,21 +127,21 @@ XrResult xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32
 
 XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateInfo* info,
                                 XrSpace* space) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_REFERENCE_SPACE_CREATE_INFO) || space == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrReferenceSpaceCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrReferenceSpaceCreateInfo");
     if (!is_reference_space_type(info->referenceSpaceType)) {
       const bool known = info->referenceSpaceType == XR_REFERENCE_SPACE_TYPE_UNBOUNDED_MSFT ||
                          info->referenceSpaceType == XR_REFERENCE_SPACE_TYPE_COMBINED_EYE_VARJO;
-      return fail(known ? XR_ERROR_REFERENCE_SPACE_UNSUPPORTED : XR_ERROR_VALIDATION_FAILURE,
-                  __func__, "reference space type " + std::to_string(info->referenceSpaceType));
+      return fail(known ? XR_ERROR_REFERENCE_SPACE_UNSUPPORTED : XR_ERROR_VALIDATION_FAILURE, where,
+                  "reference space type " + std::to_string(info->referenceSpaceType));
     }
     if (!is_valid_pose(info->poseInReferenceSpace))
-      return fail(XR_ERROR_POSE_INVALID, __func__, "poseInReferenceSpace is not a valid pose");
+      return fail(XR_ERROR_POSE_INVALID, where, "poseInReferenceSpace is not a valid pose");
     auto created = std::make_unique<Space>();
     created->session = raw(session);
     created->kind = SpaceKind::kReference;
@@ -154,15 +154,15 @@ XrResult xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateI
 
 XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType type,
                                        XrExtent2Df* bounds) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (bounds == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "null bounds");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "null bounds");
     if (!is_reference_space_type(type))
-      return fail(XR_ERROR_REFERENCE_SPACE_UNSUPPORTED, __func__, "unsupported space type");
+      return fail(XR_ERROR_REFERENCE_SPACE_UNSUPPORTED, where, "unsupported space type");
     if (type != XR_REFERENCE_SPACE_TYPE_STAGE) {
       *bounds = XrExtent2Df{0.0f, 0.0f};
       return XR_SPACE_BOUNDS_UNAVAILABLE;
@@ -174,29 +174,29 @@ XrResult xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType t
 
 XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* info,
                              XrSpace* space) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_ACTION_SPACE_CREATE_INFO) || space == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrActionSpaceCreateInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrActionSpaceCreateInfo");
     const Action* action = rt.actions.find(raw(info->action));
     if (action == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown action");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown action");
     if (action->data->type != XR_ACTION_TYPE_POSE_INPUT)
-      return fail(XR_ERROR_ACTION_TYPE_MISMATCH, __func__, "not a pose action");
+      return fail(XR_ERROR_ACTION_TYPE_MISMATCH, where, "not a pose action");
     if (info->subactionPath != XR_NULL_PATH) {
       if (rt.instance->paths.find(info->subactionPath) == nullptr)
-        return fail(XR_ERROR_PATH_INVALID, __func__, "unknown subaction path");
+        return fail(XR_ERROR_PATH_INVALID, where, "unknown subaction path");
       const auto& paths = action->data->subaction_paths;
       if (std::find(paths.begin(), paths.end(), info->subactionPath) == paths.end())
-        return fail(XR_ERROR_PATH_UNSUPPORTED, __func__,
+        return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     "the subaction path is not one of the action's");
     }
     if (!is_valid_pose(info->poseInActionSpace))
-      return fail(XR_ERROR_POSE_INVALID, __func__, "poseInActionSpace is not a valid pose");
+      return fail(XR_ERROR_POSE_INVALID, where, "poseInActionSpace is not a valid pose");
     auto created = std::make_unique<Space>();
     created->session = raw(session);
     created->kind = SpaceKind::kAction;
@@ -209,10 +209,10 @@ XrResult xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* i
 }
 
 XrResult xrDestroySpace(XrSpace space) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Space* found = nullptr;
-    if (const XrResult r = find_space(__func__, space, &found); XR_FAILED(r))
+    if (const XrResult r = find_space(where, space, &found); XR_FAILED(r))
       return r;
     runtime().spaces.erase(raw(space));
     return XR_SUCCESS;
@@ -220,23 +220,22 @@ XrResult xrDestroySpace(XrSpace space) {
 }
 
 XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation* location) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Space *a = nullptr, *b = nullptr;
-    if (const XrResult r = find_space(__func__, space, &a); XR_FAILED(r))
+    if (const XrResult r = find_space(where, space, &a); XR_FAILED(r))
       return r;
-    if (const XrResult r = find_space(__func__, base, &b); XR_FAILED(r))
+    if (const XrResult r = find_space(where, base, &b); XR_FAILED(r))
       return r;
     if (a->session != b->session)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "spaces of two sessions");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "spaces of two sessions");
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, as_handle<XrSession>(a->session), &s);
-        XR_FAILED(r))
+    if (const XrResult r = find_session(where, as_handle<XrSession>(a->session), &s); XR_FAILED(r))
       return r;
     if (!has_type(location, XR_TYPE_SPACE_LOCATION))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSpaceLocation");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSpaceLocation");
     if (time <= 0)
-      return fail(XR_ERROR_TIME_INVALID, __func__, "time " + std::to_string(time));
+      return fail(XR_ERROR_TIME_INVALID, where, "time " + std::to_string(time));
     for (auto* chained = static_cast<XrBaseOutStructure*>(location->next); chained != nullptr;
          chained = chained->next)
       if (chained->type == XR_TYPE_SPACE_VELOCITY)  // the simulated devices report none
@@ -258,26 +257,25 @@ XrResult xrLocateSpace(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation
 
 XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state,
                        uint32_t capacity, uint32_t* count, XrView* views) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Session* s = nullptr;
-    if (const XrResult r = find_session(__func__, session, &s); XR_FAILED(r))
+    if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     if (!has_type(info, XR_TYPE_VIEW_LOCATE_INFO) || !has_type(state, XR_TYPE_VIEW_STATE))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrViewLocateInfo / XrViewState");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrViewLocateInfo / XrViewState");
     if (!is_known_view_configuration(info->viewConfigurationType))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown view configuration type");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "unknown view configuration type");
     if (!is_supported_view_configuration(info->viewConfigurationType))
-      return fail(XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED, __func__,
+      return fail(XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED, where,
                   "only XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO");
     if (info->displayTime <= 0)
-      return fail(XR_ERROR_TIME_INVALID, __func__,
-                  "displayTime " + std::to_string(info->displayTime));
+      return fail(XR_ERROR_TIME_INVALID, where, "displayTime " + std::to_string(info->displayTime));
     Space* base = nullptr;
-    if (const XrResult r = find_space(__func__, info->space, &base); XR_FAILED(r))
+    if (const XrResult r = find_space(where, info->space, &base); XR_FAILED(r))
       return r;
     if (base->session != raw(session))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "a space of another session");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "a space of another session");
     const auto head = to_transform(sample_devices(*s, info->displayTime).devices.head);
     const auto base_in_stage = locate_in_stage(*s, *base, info->displayTime);
     const bool located = head.has_value() && base_in_stage.has_value();
@@ -285,7 +283,7 @@ XrResult xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewSt
         located ? XR_VIEW_STATE_ORIENTATION_VALID_BIT | XR_VIEW_STATE_POSITION_VALID_BIT |
                       XR_VIEW_STATE_ORIENTATION_TRACKED_BIT | XR_VIEW_STATE_POSITION_TRACKED_BIT
                 : 0;
-    return two_call(__func__, capacity, count, views, 2, [&](XrView& view, std::uint32_t i) {
+    return two_call(where, capacity, count, views, 2, [&](XrView& view, std::uint32_t i) {
       if (view.type != XR_TYPE_VIEW)
         return false;
       view.fov = eye_fov(static_cast<int>(i));

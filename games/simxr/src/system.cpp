@@ -55,16 +55,16 @@ XrResult check_view_configuration(const char* function, XrViewConfigurationType 
 }  // namespace
 
 XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemId* system) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     if (find_instance(instance) == nullptr)
-      return fail(XR_ERROR_HANDLE_INVALID, __func__, "unknown instance");
+      return fail(XR_ERROR_HANDLE_INVALID, where, "unknown instance");
     if (!has_type(info, XR_TYPE_SYSTEM_GET_INFO) || system == nullptr)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSystemGetInfo");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSystemGetInfo");
     if (info->formFactor == XR_FORM_FACTOR_HANDHELD_DISPLAY)
-      return fail(XR_ERROR_FORM_FACTOR_UNSUPPORTED, __func__, "a head-mounted display only");
+      return fail(XR_ERROR_FORM_FACTOR_UNSUPPORTED, where, "a head-mounted display only");
     if (info->formFactor != XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY)
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "unknown form factor");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "unknown form factor");
     *system = kSystemId;
     return XR_SUCCESS;
   });
@@ -72,12 +72,12 @@ XrResult xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemI
 
 XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system,
                                XrSystemProperties* properties) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    if (const XrResult r = check_system(__func__, instance, system); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system); XR_FAILED(r))
       return r;
     if (!has_type(properties, XR_TYPE_SYSTEM_PROPERTIES))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrSystemProperties");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSystemProperties");
     properties->systemId = kSystemId;
     properties->vendorId = 0;
     std::strncpy(properties->systemName, "EgoReach simulated headset",
@@ -93,11 +93,11 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system,
 
 XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, uint32_t capacity,
                                        uint32_t* count, XrViewConfigurationType* types) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    if (const XrResult r = check_system(__func__, instance, system); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system); XR_FAILED(r))
       return r;
-    return two_call(__func__, capacity, count, types, 1,
+    return two_call(where, capacity, count, types, 1,
                     [](XrViewConfigurationType& type, std::uint32_t) {
                       type = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
                       return true;
@@ -108,13 +108,13 @@ XrResult xrEnumerateViewConfigurations(XrInstance instance, XrSystemId system, u
 XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system,
                                           XrViewConfigurationType type,
                                           XrViewConfigurationProperties* properties) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    if (const XrResult r = check_system(__func__, instance, system); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system); XR_FAILED(r))
       return r;
     if (!has_type(properties, XR_TYPE_VIEW_CONFIGURATION_PROPERTIES))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrViewConfigurationProperties");
-    if (const XrResult r = check_view_configuration(__func__, type); XR_FAILED(r))
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrViewConfigurationProperties");
+    if (const XrResult r = check_view_configuration(where, type); XR_FAILED(r))
       return r;
     properties->viewConfigurationType = type;
     properties->fovMutable = XR_FALSE;
@@ -125,15 +125,15 @@ XrResult xrGetViewConfigurationProperties(XrInstance instance, XrSystemId system
 XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId system,
                                            XrViewConfigurationType type, uint32_t capacity,
                                            uint32_t* count, XrViewConfigurationView* views) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Instance* live = nullptr;
-    if (const XrResult r = check_system(__func__, instance, system, &live); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system, &live); XR_FAILED(r))
       return r;
-    if (const XrResult r = check_view_configuration(__func__, type); XR_FAILED(r))
+    if (const XrResult r = check_view_configuration(where, type); XR_FAILED(r))
       return r;
     const Settings& s = live->settings;
-    return two_call(__func__, capacity, count, views, 2,
+    return two_call(where, capacity, count, views, 2,
                     [&](XrViewConfigurationView& view, std::uint32_t) {
                       if (view.type != XR_TYPE_VIEW_CONFIGURATION_VIEW)
                         return false;
@@ -151,13 +151,13 @@ XrResult xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId syste
 XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system,
                                           XrViewConfigurationType type, uint32_t capacity,
                                           uint32_t* count, XrEnvironmentBlendMode* modes) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    if (const XrResult r = check_system(__func__, instance, system); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system); XR_FAILED(r))
       return r;
-    if (const XrResult r = check_view_configuration(__func__, type); XR_FAILED(r))
+    if (const XrResult r = check_view_configuration(where, type); XR_FAILED(r))
       return r;
-    return two_call(__func__, capacity, count, modes, 1,
+    return two_call(where, capacity, count, modes, 1,
                     [](XrEnvironmentBlendMode& mode, std::uint32_t) {
                       mode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
                       return true;
@@ -167,13 +167,13 @@ XrResult xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId system
 
 XrResult xrGetOpenGLGraphicsRequirementsKHR(XrInstance instance, XrSystemId system,
                                             XrGraphicsRequirementsOpenGLKHR* requirements) {
-  return guarded(__func__, [&]() -> XrResult {
+  return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
     Instance* live = nullptr;
-    if (const XrResult r = check_system(__func__, instance, system, &live); XR_FAILED(r))
+    if (const XrResult r = check_system(where, instance, system, &live); XR_FAILED(r))
       return r;
     if (!has_type(requirements, XR_TYPE_GRAPHICS_REQUIREMENTS_OPENGL_KHR))
-      return fail(XR_ERROR_VALIDATION_FAILURE, __func__, "not an XrGraphicsRequirementsOpenGLKHR");
+      return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrGraphicsRequirementsOpenGLKHR");
     // The runtime's own GL work (textures, read-back) is OpenGL 3.3 core.
     requirements->minApiVersionSupported = XR_MAKE_VERSION(3, 3, 0);
     requirements->maxApiVersionSupported = XR_MAKE_VERSION(4, 6, 0);

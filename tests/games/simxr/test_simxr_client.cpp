@@ -246,6 +246,11 @@ class TestSimxrClient : public QObject {
       QVERIFY(create_instance({}, &result) == XR_NULL_HANDLE);
       QCOMPARE(result, XR_ERROR_INITIALIZATION_FAILED);
     }
+    {
+      ScopedEnvironment env({{"EGOREACH_SIMXR_MOTION", "/nonexistent/motion.bvh"}});
+      QVERIFY(create_instance({}, &result) == XR_NULL_HANDLE);
+      QCOMPARE(result, XR_ERROR_INITIALIZATION_FAILED);
+    }
     XrInstance instance = create_instance({"XR_MND_headless"}, &result);
     QVERIFY2(instance != XR_NULL_HANDLE, qPrintable(QString::number(result)));
     QVERIFY(create_instance({}, &result) == XR_NULL_HANDLE);  // one at a time

@@ -6,14 +6,21 @@
 
 #include <QImage>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <map>
 #include <random>
 
+#include "entry_points.h"
 #include "frame_timing.h"
 #include "interaction_profiles.h"
 #include "paths.h"
 #include "png_writer.h"
+#include "pose_source.h"
 #include "settings.h"
 
 using namespace egoreach;
@@ -96,6 +103,59 @@ class TestSimxrParts : public QObject {
       QVERIFY2(!s.ok(), qPrintable(QString::fromStdString(name + "=" + value)));
       QVERIFY2(s.error().find(name) != std::string::npos, s.error().c_str());
     }
+  }
+
+  // A refused call says on standard error which function refused it, why, and the code.
+  void a_refused_call_names_its_function() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString log = dir.filePath("stderr.txt");
+    std::fflush(stderr);
+    const int saved = dup(STDERR_FILENO);
+    const int file = open(log.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    QVERIFY(saved >= 0 && file >= 0);
+    dup2(file, STDERR_FILENO);
+    XrEventDataBuffer event{};
+    event.type = XR_TYPE_EVENT_DATA_BUFFER;
+    const XrResult result = api::xrPollEvent(reinterpret_cast<XrInstance>(0x42), &event);
+    std::fflush(stderr);
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+    close(file);
+    QCOMPARE(result, XR_ERROR_HANDLE_INVALID);
+    QFile written(log);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    QCOMPARE(QString::fromLocal8Bit(written.readAll()),
+             QString("egoreach-simxr: xrPollEvent: unknown instance (XR_ERROR_HANDLE_INVALID)\n"));
+  }
+
+  // A motion that cannot be replayed refuses the pose source, naming the variable and the
+  // file (and the line for a malformed one).
+  void motion_files_refused_naming_the_file() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    Settings settings;
+    settings.motion_bvh = dir.filePath("absent.bvh").toStdString();
+    auto absent = make_pose_source(settings);
+    QVERIFY(!absent.ok());
+    QVERIFY2(absent.error().find("EGOREACH_SIMXR_MOTION") != std::string::npos &&
+                 absent.error().find("absent.bvh") != std::string::npos,
+             absent.error().c_str());
+
+    const QString broken = dir.filePath("broken.bvh");
+    QFile file(broken);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n");
+    file.close();
+    settings.motion_bvh = broken.toStdString();
+    auto malformed = make_pose_source(settings);
+    QVERIFY(!malformed.ok());
+    QVERIFY2(malformed.error().find("broken.bvh") != std::string::npos &&
+                 malformed.error().find(":4") != std::string::npos,
+             malformed.error().c_str());
+
+    settings.motion_bvh.reset();  // the scripted patient
+    QVERIFY(make_pose_source(settings).ok());
   }
 
   void paths_follow_the_well_formed_rules() {
