@@ -331,10 +331,13 @@ void TestCliSimulateSession::killed_game_keeps_committed_trials_and_is_interrupt
   QCOMPARE(session.value().status, db::SessionStatus::kInterrupted);
   auto trials = db::TrialRepository(database.value()).list_for_session(op, id);
   QVERIFY(trials.ok());
-  // Every trial reported committed is there (one more may have committed after the last
-  // line was read), each whole: its motion decodes.
-  QVERIFY(static_cast<int>(trials.value().size()) >= printed);
-  QVERIFY(static_cast<int>(trials.value().size()) <= printed + 1);
+  // Every trial reported committed is there, each whole: its motion decodes. More may have
+  // committed between the last line read and the kill (a headless trial takes a few
+  // milliseconds), never fewer.
+  QVERIFY2(static_cast<int>(trials.value().size()) >= printed,
+           qPrintable(QStringLiteral("%1 trials stored, %2 reported committed")
+                          .arg(trials.value().size())
+                          .arg(printed)));
   for (const db::Trial& t : trials.value()) {
     auto motion = db::TrialRepository(database.value()).motion(op, t.id);
     QVERIFY(motion.ok() && motion.value().has_value());
