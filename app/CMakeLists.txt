@@ -6,6 +6,7 @@ add_library(egoreach_session STATIC
   session/database_trial_sink.cpp
   session/trial_details_json.cpp
   session/session_plan.cpp
+  session/played_session.cpp
   session/headless_session.cpp
   session/calibration_result.cpp
   session/demo_sessions.cpp

@@ -151,4 +151,10 @@ Status DatabaseTrialSink::abort() {
   return finish(db::SessionStatus::kAborted, last_frame_s_);
 }
 
+Status DatabaseTrialSink::interrupt() {
+  if (finished_)
+    return {};
+  return finish(db::SessionStatus::kInterrupted, last_frame_s_);
+}
+
 }  // namespace egoreach::session

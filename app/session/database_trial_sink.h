@@ -5,7 +5,8 @@
 // each finished trial with its metrics to the writer, which commits it with its motion in
 // one transaction on its own thread, and prints "committed trial <n>" (1-based, flushed) as
 // each commit completes. on_session_end waits for the last commits and finishes the session
-// as completed. If the process dies first, the committed trials stay and the next open of
+// as completed; abort() and interrupt() end it early, keeping what was committed. If the
+// process dies first, the committed trials stay and the next open of
 // the database marks the session interrupted (its lease is gone).
 // Times: the session clock in seconds; the database stores wall-clock milliseconds, as
 // session_start_ms + 1000 x clock.
@@ -59,6 +60,10 @@ class DatabaseTrialSink final : public games::TrialSink {
   // Ends the session as aborted (e.g. the game failed) at the last frame's time, keeping
   // what was committed.
   Status abort();
+  // Ends the session as interrupted (what showed it stopped early: the headset's runtime
+  // ended or lost the session, the window was closed) at the last frame's time, keeping
+  // what was committed.
+  Status interrupt();
 
   std::int64_t session_id() const { return running_.id; }
   int committed() const { return committed_; }

@@ -1,105 +1,46 @@
 #include "session/headless_session.h"
 
-#include <chrono>
-#include <cmath>
+#include <memory>
 
 #include "framework/frame_clock.h"
-#include "framework/session_runner.h"
 #include "framework/simulated_input.h"
 #include "framework/simulated_subject.h"
-#include "game_registry.h"
-#include "session/database_trial_sink.h"
-#include "session/session_plan.h"
 
 namespace egoreach::session {
+namespace {
+
+// The simulated patient of the plan, on a fixed 90 Hz clock, showing nothing.
+class HeadlessMode final : public PlayMode {
+ public:
+  explicit HeadlessMode(std::optional<std::string> motion_bvh)
+      : motion_bvh_(std::move(motion_bvh)) {}
+
+  Status prepare(const SessionPlan& plan) override {
+    auto subject = motion_bvh_ ? games::SimulatedSubject::replay(*motion_bvh_, plan.profile)
+                               : games::SimulatedSubject::synthetic(plan.height_m, plan.profile);
+    if (!subject)
+      return Error{subject.error()};
+    subject_ = std::move(subject).value();
+    input_ = std::make_unique<games::SimulatedPatientInput>(subject_->patient());
+    return {};
+  }
+  const BodyModel& body() const override { return subject_->body(); }
+  games::InputSource& input() override { return *input_; }
+  games::FrameClock& clock() override { return clock_; }
+
+ private:
+  std::optional<std::string> motion_bvh_;
+  std::unique_ptr<games::SimulatedSubject> subject_;
+  std::unique_ptr<games::SimulatedPatientInput> input_;
+  games::FixedStepClock clock_{90.0};
+};
+
+}  // namespace
 
 Result<HeadlessResult> run_headless_session(const db::Database& database, const db::Principal& who,
                                             const HeadlessOptions& options) {
-  auto plan = plan_session(database, who, options.patient_id, options.trials, options.seed);
-  if (!plan)
-    return Error{plan.error()};
-  const SessionPlan& p = plan.value();
-
-  auto subject = options.motion_bvh
-                     ? games::SimulatedSubject::replay(*options.motion_bvh, p.profile)
-                     : games::SimulatedSubject::synthetic(p.height_m, p.profile);
-  if (!subject)
-    return Error{subject.error()};
-  games::SimulatedSubject& s = *subject.value();
-
-  games::GameSetup setup;
-  setup.body = &s.body();
-  setup.hand = p.profile.handedness;
-  setup.parameters = options.parameters;
-  setup.limits = p.prescription.limits;
-  setup.seed = options.seed;
-  auto game = games::make_game(options.game, setup);
-  if (!game)
-    return Error{game.error()};
-
-  SinkOptions sink_options;
-  sink_options.patient_id = options.patient_id;
-  sink_options.program_id = p.program_id;
-  sink_options.game = options.game;
-  sink_options.session_start_ms =
-      options.session_start_ms.value_or(std::chrono::duration_cast<std::chrono::milliseconds>(
-                                            std::chrono::system_clock::now().time_since_epoch())
-                                            .count());
-  sink_options.joint_count = static_cast<std::uint16_t>(s.skeleton().joint_count());
-  sink_options.skeleton = s.skeleton();
-  sink_options.progress = options.progress;
-  auto sink = DatabaseTrialSink::start(database, who, sink_options);
-  if (!sink)
-    return Error{sink.error()};
-
-  games::SimulatedPatientInput input(s.patient());
-  games::FixedStepClock clock(90.0);
-  games::SessionRunner runner(s.body(), *game.value(), input, clock, *sink.value());
-  auto report = runner.run(p.prescription, setup.hand);
-  if (!report) {
-    (void)sink.value()->abort();
-    return Error{report.error()};
-  }
-  HeadlessResult result;
-  result.session_id = sink.value()->session_id();
-  result.report = std::move(report).value();
-  result.dropped_frames = sink.value()->dropped_frames();
-  if (options.game == "calibration") {
-    // Drillis & Contini's segment ratios for a patient never measured.
-    db::CalibrationData body;
-    body.shoulder_width_m = 0.259 * p.height_m;
-    body.left_arm_length_m = body.right_arm_length_m = (0.186 + 0.146) * p.height_m;
-    body.eye_height_m = 0.936 * p.height_m;
-    auto stored = store_calibration_result(database, who, options.patient_id, result.session_id,
-                                           result.report, body);
-    if (!stored)
-      return Error{stored.error()};
-    result.calibration = stored.value();  // empty after familiarisation only
-  }
-  return result;
-}
-
-}  // namespace egoreach::session
-
-namespace egoreach::session {
-
-void print_session_summary(std::FILE* out, const HeadlessResult& result) {
-  const games::SessionReport& r = result.report;
-  std::fprintf(out, "session %lld %s: %d trials, %d successes, gain %.2f dB (%s)\n",
-               static_cast<long long>(result.session_id), r.game.c_str(), r.trials, r.successes,
-               r.gain.gain_db, r.gain.policy.c_str());
-  for (const calibration::NamedValue& v : r.summary)
-    std::fprintf(out, "%s %.4g %s\n", v.name.c_str(), v.value, v.unit.c_str());
-  if (result.calibration) {
-    const calibration::Censoring censoring = result.calibration->censoring;
-    std::fprintf(out, "stored calibration %lld: jnd %.3g dB (x%.2f) se %.2g dB%s%s\n",
-                 static_cast<long long>(result.calibration->calibration_id),
-                 result.calibration->jnd_db, std::pow(10.0, result.calibration->jnd_db / 10.0),
-                 result.calibration->se_db,
-                 censoring == calibration::Censoring::none ? "" : " censored ",
-                 calibration::to_string(censoring));
-  }
-  std::fflush(out);
+  HeadlessMode mode(options.motion_bvh);
+  return run_session(database, who, options, mode);
 }
 
 }  // namespace egoreach::session

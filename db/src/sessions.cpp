@@ -143,9 +143,9 @@ Result<RunningSession> SessionRepository::start(const Principal& who, std::int64
 
 Status SessionRepository::finish(const Principal& who, RunningSession& session,
                                  SessionStatus status, std::optional<std::int64_t> at_ms) {
-  if (status != SessionStatus::kCompleted && status != SessionStatus::kAborted) {
+  if (status == SessionStatus::kActive) {
     return make_error("session " + std::to_string(session.id) +
-                      ": can end only completed or aborted");
+                      ": can end only completed, aborted or interrupted");
   }
   if (Status s = require_patient_access(who, session.patient_id, "end a session"); !s)
     return s;

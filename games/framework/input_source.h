@@ -1,9 +1,11 @@
 #pragma once
 // Where the tracked pose comes from, frame by frame: a simulated patient (synthetic or a
-// BVH replay) in this build, a headset or a desktop mouse later. A driven input watches the
-// scene (the go signals and where the displayed hand is) and answers the detection
-// question; a recording or a real patient ignores the scene.
+// BVH replay), a headset (games/xr) or the desktop's mouse (games/desktop). A driven input
+// watches the scene (the go signals and where the displayed hand is) and answers the
+// detection question; a recording or a real patient ignores the scene.
 // Units: seconds (session clock, non-decreasing), metres; frame: world.
+
+#include <optional>
 
 #include "egoreach/core/calibration/answer.h"
 #include "egoreach/core/skeleton/pose.h"
@@ -25,8 +27,10 @@ class InputSource {
   // False for a frame the tracker lost (the pipeline then fades the distortion out).
   virtual bool tracking_valid(double /*time_s*/) const { return true; }
   // The answer to "Did the movements you saw exactly correspond to the movements you
-  // performed?" after a trial at gain_db (signed).
-  virtual calibration::Answer answer_question(double gain_db) = 0;
+  // performed?" after a trial at gain_db (signed), asked once per frame from the frame the
+  // question appears (time_s) until there is one: a simulated patient answers at once, a
+  // patient pointing at the panel's buttons when they press select.
+  virtual std::optional<calibration::Answer> answer_question(double gain_db, double time_s) = 0;
 };
 
 }  // namespace egoreach::games

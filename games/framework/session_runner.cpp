@@ -75,26 +75,58 @@ Result<SessionReport> SessionRunner::run(const Prescription& prescription, task:
     return frame;
   };
 
+  // Shows the frame the game just updated, when something shows frames.
+  const auto present = [&](const GameFrame& frame) -> Status {
+    if (options_.presenter == nullptr)
+      return {};
+    PresentedFrame shown;
+    shown.time_s = frame.time_s;
+    shown.scene = &game_.scene();
+    shown.body = &body_;
+    shown.tracked = frame.tracked;
+    shown.displayed = frame.displayed;
+    shown.avatar_global = pipeline.avatar_global();
+    shown.tracked_global = pipeline.tracked_global();
+    shown.gain_db = frame.gain_db;
+    return options_.presenter->present(shown);
+  };
+
   for (int index = 0; index < prescription.trials && !game_.finished(); ++index) {
     const std::optional<double> stimulus = game_.stimulus_gain_db();
     const double gain_db =
         stimulus ? clamp_to_limits(*stimulus, prescription.limits) : report.gain.gain_db;
     pipeline.set_distortion(Distortion::linear_gain(gain_db));
-    const double start_s = clock_.next_frame_s();
-    step(start_s, index);
+    const Result<double> start = clock_.next_frame_s();
+    if (!start)
+      return Error{"session: " + start.error()};
+    const double start_s = start.value();
+    const GameFrame first = step(start_s, index);
     if (Status started = game_.start_trial({index, gain_db, start_s, &pipeline.tracked_body()});
         !started)
       return Error{"session: trial " + std::to_string(index + 1) + ": " + started.error()};
+    if (Status shown = present(first); !shown)
+      return Error{"session: " + shown.error()};
+    // Once the game asks its question, frames go on (the patient sees the panel and points
+    // at an answer) without updating the game until the input answers.
+    bool asking = false;
     for (;;) {
-      const double time_s = clock_.next_frame_s();
+      const Result<double> next = clock_.next_frame_s();
+      if (!next)
+        return Error{"session: " + next.error()};
+      const double time_s = next.value();
       if (time_s - start_s > prescription.max_trial_s)
         return make_error("session: trial " + std::to_string(index + 1) + " of " + report.game +
                           " did not end within " + std::to_string(prescription.max_trial_s) + " s");
       const GameFrame frame = step(time_s, index);
-      TrialPhase phase = game_.update(frame);
+      TrialPhase phase = asking ? TrialPhase::kQuestion : game_.update(frame);
+      if (Status shown = present(frame); !shown)
+        return Error{"session: " + shown.error()};
       if (phase == TrialPhase::kQuestion) {
-        game_.answer(input_.answer_question(gain_db), time_s);
-        phase = TrialPhase::kOver;
+        asking = true;
+        if (const auto answer = input_.answer_question(gain_db, time_s)) {
+          game_.answer(*answer, time_s);
+          phase = TrialPhase::kOver;
+        }
       }
       if (phase == TrialPhase::kOver) {
         report.end_time_s = time_s;

@@ -16,6 +16,7 @@
 #include "egoreach/core/result.h"
 #include "egoreach/core/skeleton/skeleton.h"
 #include "framework/frame_clock.h"
+#include "framework/frame_presenter.h"
 #include "framework/game.h"
 #include "framework/input_source.h"
 #include "framework/prescription.h"
@@ -24,7 +25,8 @@
 namespace egoreach::games {
 
 struct RunnerOptions {
-  metrics::MetricsOptions metrics;  // the rules the trial metrics are computed with
+  metrics::MetricsOptions metrics;      // the rules the trial metrics are computed with
+  FramePresenter* presenter = nullptr;  // what shows each frame; none headless
 };
 
 class SessionRunner {
@@ -34,8 +36,9 @@ class SessionRunner {
                 TrialSink& sink, const RunnerOptions& options = {});
 
   // Runs the whole session. Errors: an invalid prescription or gain decision, a trial the
-  // game cannot start, a trial the game never ends (max_trial_s), a sink failure; the
-  // trials already handed to the sink stay there.
+  // game cannot start, a trial the game never ends (max_trial_s), a sink failure, a clock
+  // or presenter that can go no further (the headset's session ended); the trials already
+  // handed to the sink stay there.
   Result<SessionReport> run(const Prescription& prescription, task::Handedness hand);
 
  private:

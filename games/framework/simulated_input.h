@@ -31,7 +31,7 @@ class SimulatedPatientInput final : public InputSource {
   const Skeleton& skeleton() const override { return patient_->skeleton(); }
   void observe(const Scene& scene, const task::HandSample& displayed_hand, double time_s) override;
   void pose_at(double time_s, Pose& pose) override { patient_->pose_at(time_s, pose); }
-  calibration::Answer answer_question(double gain_db) override {
+  std::optional<calibration::Answer> answer_question(double gain_db, double) override {
     return patient_->answer_detection(gain_db);
   }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Sessions: one sitting of one patient with one game. A session is 'active' while its
-// process runs it and holds its lease (session_lease.h); it ends 'completed' or
-// 'aborted', or is found 'interrupted' by the next open after its process died.
+// process runs it and holds its lease (session_lease.h); it ends 'completed', 'aborted'
+// (the game failed), or 'interrupted': by its process when what it played on stopped
+// early (the headset's runtime ended or lost the session), or by the next open after its
+// process died.
 
 #include <cstdint>
 #include <optional>
@@ -45,7 +47,7 @@ class SessionRepository {
   Result<RunningSession> start(const Principal& who, std::int64_t patient_id,
                                std::optional<std::int64_t> program_id, const std::string& game,
                                std::optional<std::int64_t> at_ms = std::nullopt);
-  // Ends a running session as completed or aborted and releases its lease.
+  // Ends a running session as completed, aborted or interrupted and releases its lease.
   Status finish(const Principal& who, RunningSession& session, SessionStatus status,
                 std::optional<std::int64_t> at_ms = std::nullopt);
   Result<Session> get(const Principal& who, std::int64_t session_id) const;

@@ -1,0 +1,80 @@
+#pragma once
+// One session of one game, whatever plays it: the plan from the database (session_plan.h),
+// the game, the database-backed sink (database_trial_sink.h) and the session runner. A
+// PlayMode brings what differs: the patient (the input, its skeleton and body model), the
+// clock and what shows the frames: a simulated patient headless (headless_session.h), a
+// headset or the desktop window (app/play).
+//
+// Nothing is written before the mode is ready: a mode that cannot start (no OpenXR runtime,
+// no display) fails before the session exists. A session the mode stops early (the
+// runtime ended or lost it, the window was closed) keeps its committed trials and ends
+// 'interrupted'; one that fails otherwise ends 'aborted'.
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "egoreach/core/body/body_model.h"
+#include "egoreach/db/database.h"
+#include "egoreach/db/principal.h"
+#include "framework/frame_clock.h"
+#include "framework/frame_presenter.h"
+#include "framework/game_parameters.h"
+#include "framework/input_source.h"
+#include "framework/trial_sink.h"
+#include "session/calibration_result.h"
+#include "session/session_plan.h"
+
+namespace egoreach::session {
+
+// The most trials one session may be asked for (--trials): a clinical session has tens.
+inline constexpr int kMaxSessionTrials = 1000;
+
+struct SessionOptions {
+  std::int64_t patient_id = 0;
+  std::string game;
+  std::optional<int> trials;  // default: the program's trials per session
+  std::uint64_t seed = 1;
+  std::optional<std::int64_t> session_start_ms;  // default: now
+  games::GameParameters parameters;
+  std::FILE* progress = stdout;  // "committed trial <n>" lines
+};
+
+struct SessionResult {
+  std::int64_t session_id = 0;
+  games::SessionReport report;
+  std::uint64_t dropped_frames = 0;
+  std::optional<StoredCalibration> calibration;  // after a calibration session
+};
+
+class PlayMode {
+ public:
+  virtual ~PlayMode() = default;
+  // Gets ready for this session (the patient's height and handedness are in the plan).
+  // Errors here leave the database untouched.
+  virtual Status prepare(const SessionPlan& plan) = 0;
+  // After prepare(): the patient's body model (for input().skeleton()), the input, the clock
+  // and what shows frames (none headless). They outlive the session.
+  virtual const BodyModel& body() const = 0;
+  virtual games::InputSource& input() = 0;
+  virtual games::FrameClock& clock() = 0;
+  virtual games::FramePresenter* presenter() { return nullptr; }
+  // Why the mode stopped the session before it completed (the runtime ended it, the window
+  // was closed); empty when it did not.
+  virtual std::optional<std::string> interruption() const { return std::nullopt; }
+  // After the session, whatever its outcome (e.g. ends the headset's session cleanly).
+  virtual void finish() {}
+};
+
+// Errors name the problem (unknown patient or game, a prescription the limits reject, the
+// mode's own); a session already started ends aborted or interrupted, its committed trials
+// kept.
+Result<SessionResult> run_session(const db::Database& database, const db::Principal& who,
+                                  const SessionOptions& options, PlayMode& mode);
+
+// After the "committed trial" lines: "session <id> <game>: <n> trials, <k> successes, gain
+// <g> dB (<policy>)", then one "<name> <value> <unit>" line per summary value of the game.
+void print_session_summary(std::FILE* out, const SessionResult& result);
+
+}  // namespace egoreach::session
