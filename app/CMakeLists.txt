@@ -46,7 +46,19 @@ add_executable(egoreach-cli cli/main.cpp)
 target_link_libraries(egoreach-cli PRIVATE egoreach::cli_commands)
 egoreach_target_warnings(egoreach-cli)
 
-# The game runner (SPEC section 8): one process per session.
-add_executable(egoreach-play play/main.cpp)
-target_link_libraries(egoreach-play PRIVATE egoreach::cli_commands egoreach::session)
+# The game runner (SPEC section 8): one process per session, in a headset (--xr), a desktop
+# window (--desktop) or headless.
+find_package(PkgConfig REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
+find_package(X11 REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+add_executable(egoreach-play
+  play/main.cpp
+  play/desktop_mode.cpp
+  play/glx_binding_of_window.cpp
+  play/headset_mode.cpp
+)
+target_include_directories(egoreach-play PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/play)
+target_link_libraries(egoreach-play PRIVATE egoreach::cli_commands egoreach::session
+  egoreach::xr egoreach::desktop PkgConfig::EPOXY Qt6::Gui X11::X11)
 egoreach_target_warnings(egoreach-play)

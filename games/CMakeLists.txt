@@ -1,6 +1,7 @@
 # egoreach::games: the game framework and the games, on top of egoreach::core. No database
-# (games hand their trials to a TrialSink; app/ wires one to the database) and, in this
-# build, no OpenXR or OpenGL: every game runs headless with a simulated patient.
+# (games hand their trials to a TrialSink; app/ wires one to the database), no OpenXR, no
+# OpenGL: every game runs headless with a simulated patient. What shows a game has its own
+# target: egoreach::render (OpenGL), egoreach::xr (OpenXR), egoreach::desktop (Qt).
 add_library(egoreach_games STATIC)
 add_library(egoreach::games ALIAS egoreach_games)
 target_include_directories(egoreach_games PUBLIC
@@ -13,3 +14,6 @@ target_sources(egoreach_games PRIVATE game_registry.cpp)
 foreach(folder framework calibration reaching self_touch)
   add_subdirectory(${folder})
 endforeach()
+add_subdirectory(render)
+add_subdirectory(xr)
+add_subdirectory(desktop)

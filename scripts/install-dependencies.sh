@@ -8,7 +8,7 @@ packages=(
   libqt6sql6-sqlite libqt6sql6-psql libqt6opengl6-dev
   libsqlite3-dev sqlite3 libglm-dev libeigen3-dev libsodium-dev libzstd-dev zlib1g-dev
   libopenxr-dev libopenxr-loader1 libopenxr-utils openxr-layer-corevalidation
-  libgl-dev libgl1-mesa-dri libglx-mesa0 mesa-utils xvfb xauth
+  libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth
   libgtest-dev libbenchmark-dev clang-format
   postgresql
   qemu-user

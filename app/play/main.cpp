@@ -3,16 +3,24 @@
 //   egoreach-play --game NAME --db PATH --patient ID [--session ID]
 //                 [--xr | --desktop | --headless] [--motion FILE.bvh] [--trials N] [--seed S]
 //   egoreach-play --list-games
-// This build has the headless mode only: a simulated patient plays the whole session
-// through the real game code and database writes.
+// --xr (the default) plays in a headset through the system's OpenXR runtime, with the
+// therapist's spectator window when there is a display; --desktop plays in a window (the
+// mouse or --motion drives the hand); --headless shows nothing: a simulated patient (or
+// --motion) plays through the real game code and database writes.
 
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <QGuiApplication>
+
 #include "cli/argument_list.h"
+#include "desktop_mode.h"
 #include "egoreach/db/database.h"
 #include "game_registry.h"
+#include "headset_mode.h"
 #include "session/headless_session.h"
 
 namespace {
@@ -20,6 +28,11 @@ namespace {
 int fail(const std::string& message, int status = 1) {
   std::fprintf(stderr, "egoreach-play: %s\n", message.c_str());
   return status;
+}
+
+bool has_environment(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0';
 }
 
 }  // namespace
@@ -44,16 +57,17 @@ int main(int argc, char** argv) {
       (args.has("xr") ? 1 : 0) + (args.has("desktop") ? 1 : 0) + (args.has("headless") ? 1 : 0);
   if (modes > 1)
     return fail("choose one of --xr, --desktop and --headless", 2);
-  if (args.has("desktop"))
-    return fail("--desktop is not available in this build (no desktop window yet); use --headless");
-  if (!args.has("headless"))
-    return fail(
-        "--xr (the default) is not available in this build (no OpenXR support yet); use "
-        "--headless");
+  const bool headless = args.has("headless");
+  const bool desktop = args.has("desktop");
   if (!args.value("game") || !args.value("db") || !args.value("patient"))
     return fail(
-        "usage: egoreach-play --game NAME --db PATH --patient ID --headless [--motion "
-        "FILE.bvh] [--trials N] [--seed S] | --list-games",
+        "usage: egoreach-play --game NAME --db PATH --patient ID [--xr | --desktop | "
+        "--headless] [--motion FILE.bvh] [--trials N] [--seed S] | --list-games",
+        2);
+  if (!headless && !desktop && args.value("motion"))
+    return fail(
+        "--motion drives the hand in --desktop and --headless; in --xr the headset does (a "
+        "simulated runtime replays a recording from EGOREACH_SIMXR_MOTION)",
         2);
   if (args.value("session"))
     return fail(
@@ -85,8 +99,28 @@ int main(int argc, char** argv) {
   auto database = db::Database::open(db::DatabaseLocation::sqlite(*args.value("db")), open);
   if (!database)
     return fail(database.error());
-  auto result =
-      session::run_headless_session(database.value(), db::Principal::local_operator(), options);
+  const db::Principal who = db::Principal::local_operator();
+
+  // The window system, for the desktop window or the headset's spectator window. Without a
+  // display a headset session runs headless; the desktop view cannot.
+  const bool display = has_environment("DISPLAY") || has_environment("WAYLAND_DISPLAY") ||
+                       has_environment("QT_QPA_PLATFORM");
+  if (desktop && !display)
+    return fail("--desktop needs a display (none is set: DISPLAY, WAYLAND_DISPLAY)");
+  std::unique_ptr<QGuiApplication> application;
+  if (!headless && display)
+    application = std::make_unique<QGuiApplication>(argc, argv);
+
+  Result<session::SessionResult> result = make_error("no mode");
+  if (headless) {
+    result = session::run_headless_session(database.value(), who, options);
+  } else if (desktop) {
+    play::DesktopMode mode(options.motion_bvh);
+    result = session::run_session(database.value(), who, options, mode);
+  } else {
+    play::HeadsetMode mode(display);
+    result = session::run_session(database.value(), who, options, mode);
+  }
   if (!result)
     return fail(result.error());
   session::print_session_summary(stdout, result.value());

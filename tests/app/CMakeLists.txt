@@ -28,3 +28,21 @@ egoreach_add_test(test_cli_inputs SOURCES test_cli_inputs.cpp LIBRARIES egoreach
 add_dependencies(test_cli_inputs egoreach-cli egoreach-play)
 egoreach_add_test(test_cli_outputs SOURCES test_cli_outputs.cpp LIBRARIES egoreach::db LABEL app)
 add_dependencies(test_cli_outputs egoreach-cli)
+
+# egoreach-play in a headset and at the desktop (label xr, under Xvfb). The sessions play on
+# the build's simulated OpenXR runtime, or on the runtime whose manifest
+# EGOREACH_XR_TEST_RUNTIME names (Monado's headless one, for instance).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
+set(EGOREACH_XR_TEST_RUNTIME "" CACHE FILEPATH
+  "OpenXR runtime manifest the xr session tests play on (default: the simulated runtime)")
+egoreach_add_test(test_play_modes SOURCES test_play_modes.cpp
+  LIBRARIES egoreach::db Qt6::Gui LABEL xr XVFB)
+add_dependencies(test_play_modes egoreach-play)
+if(EGOREACH_XR_TEST_RUNTIME)
+  target_compile_definitions(test_play_modes PRIVATE
+    EGOREACH_XR_RUNTIME_MANIFEST="${EGOREACH_XR_TEST_RUNTIME}")
+elseif(TARGET egoreach_simxr)
+  target_compile_definitions(test_play_modes PRIVATE
+    EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
+  add_dependencies(test_play_modes egoreach_simxr)
+endif()

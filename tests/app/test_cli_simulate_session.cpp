@@ -1,9 +1,10 @@
 // egoreach-cli simulate-session and egoreach-play --headless (SPEC section 8) as real
 // processes on a real database: every trial of each game committed with its metrics and
 // motion as "committed trial <n>" is printed, the session completed; a game killed with
-// SIGKILL mid-session keeps its committed trials and is found interrupted; the modes this
-// build lacks fail with a clear message. Every committed trial carries its complete record
-// (trials.details): targets, both hands' metrics per reach with the rules, the displayed hand.
+// SIGKILL mid-session keeps its committed trials and is found interrupted; unknown games and
+// patients are refused (the --xr and --desktop modes: test_play_modes). Every committed trial
+// carries its complete record (trials.details): targets, both hands' metrics per reach with the
+// rules, the displayed hand.
 #include <QtTest>
 
 #include <QJsonArray>
@@ -28,7 +29,7 @@ class TestCliSimulateSession : public QObject {
   void each_game_commits_every_trial_data();
   void each_game_commits_every_trial();
   void killed_game_keeps_committed_trials_and_is_interrupted();
-  void list_games_and_unavailable_modes();
+  void list_games_and_refused_sessions();
 
  private:
   struct Run {
@@ -342,7 +343,7 @@ void TestCliSimulateSession::killed_game_keeps_committed_trials_and_is_interrupt
   }
 }
 
-void TestCliSimulateSession::list_games_and_unavailable_modes() {
+void TestCliSimulateSession::list_games_and_refused_sessions() {
   Run r = run(QStringLiteral("egoreach-play"), {QStringLiteral("--list-games")});
   QCOMPARE(r.code, 0);
   QStringList names;
@@ -351,14 +352,6 @@ void TestCliSimulateSession::list_games_and_unavailable_modes() {
   QCOMPARE(names, (QStringList{QStringLiteral("calibration"), QStringLiteral("reaching"),
                                QStringLiteral("self-touch")}));
   const QString db = QString::fromStdString(db_path());
-  const QStringList base = {QStringLiteral("--game"),    QStringLiteral("reaching"),
-                            QStringLiteral("--db"),      db,
-                            QStringLiteral("--patient"), QString::number(patient_)};
-  for (const char* mode : {"--xr", "--desktop"}) {
-    r = run(QStringLiteral("egoreach-play"), base + QStringList{QString::fromUtf8(mode)});
-    QVERIFY(r.code != 0);
-    QVERIFY2(r.err.contains(QStringLiteral("not available in this build")), qPrintable(r.err));
-  }
   r = run(QStringLiteral("egoreach-cli"),
           {QStringLiteral("simulate-session"), QStringLiteral("--db"), db,
            QStringLiteral("--patient"), QString::number(patient_), QStringLiteral("--game"),

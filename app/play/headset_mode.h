@@ -1,0 +1,53 @@
+#pragma once
+// `egoreach-play --xr`: the session in a headset, through the system's OpenXR runtime. With a
+// display, the eyes are rendered in the OpenGL context of the therapist's spectator window
+// (games/desktop: the same frame from a third-person view); without one, the session runs
+// headless (XR_MND_headless, when the runtime offers it): tracked and timed, nothing shown.
+// The patient's input comes from the located devices (games/xr/headset_input.h); the
+// session ends the OpenXR way once the game is over. A runtime that ends or loses the session
+// before then interrupts it: its committed trials are kept.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "desktop/desktop_window.h"
+#include "desktop/spectator_window.h"
+#include "render/question_panel.h"
+#include "render/renderer.h"
+#include "session/played_session.h"
+#include "xr/headset_clock.h"
+#include "xr/headset_input.h"
+#include "xr/headset_presenter.h"
+#include "xr/headset_session.h"
+
+namespace egoreach::play {
+
+class HeadsetMode final : public session::PlayMode {
+ public:
+  // `with_window`: a QGuiApplication on an X11 display exists, so the spectator window opens
+  // and the eyes are rendered; otherwise the session is headless.
+  explicit HeadsetMode(bool with_window) : with_window_(with_window) {}
+  ~HeadsetMode() override;
+
+  Status prepare(const session::SessionPlan& plan) override;
+  const BodyModel& body() const override { return input_->body(); }
+  games::InputSource& input() override { return *input_; }
+  games::FrameClock& clock() override { return *clock_; }
+  games::FramePresenter* presenter() override { return presenter_.get(); }
+  std::optional<std::string> interruption() const override;
+  void finish() override;
+
+ private:
+  bool with_window_;
+  std::unique_ptr<desktop::DesktopWindow> window_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<desktop::SpectatorWindow> spectator_;
+  std::unique_ptr<xr::HeadsetSession> session_;
+  render::QuestionPanel panel_;
+  std::unique_ptr<xr::HeadsetInput> input_;
+  std::unique_ptr<xr::HeadsetClock> clock_;
+  std::unique_ptr<xr::HeadsetPresenter> presenter_;
+};
+
+}  // namespace egoreach::play

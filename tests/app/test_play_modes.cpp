@@ -1,0 +1,396 @@
+// egoreach-play --xr and --desktop (SPEC section 8) as real processes on a real database,
+// under Xvfb: without an OpenXR runtime or a display they say so, exit non-zero and write
+// nothing; on the simulated runtime (games/simxr) every game plays a short session under the
+// Khronos core validation layer with no message from it, its trials committed with their
+// metrics; the dumped eye images show the active target where it projects, with the hand
+// reaching it, each eye from its own position; a runtime that fails mid-session leaves the
+// committed trials and the session marked interrupted.
+#include <QtTest>
+
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "egoreach/db/database.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/trials.h"
+
+using namespace egoreach;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  QString out, err;
+};
+
+// The eyes the simulated runtime renders for these tests: small, so that a software
+// renderer keeps its frames paced.
+constexpr const char* kEyeSize = "240x264";
+
+}  // namespace
+
+class TestPlayModes : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void no_runtime_writes_nothing_data();
+  void no_runtime_writes_nothing();
+  void desktop_without_display_writes_nothing();
+  void every_game_plays_on_the_simulated_runtime_data();
+  void every_game_plays_on_the_simulated_runtime();
+  void eye_images_show_the_target_and_the_reaching_hand();
+  void failing_runtime_interrupts_the_session();
+
+ private:
+  static Run play(const QStringList& args, const QProcessEnvironment& env, int timeout_ms = 180000);
+  QStringList session_args(const QString& game, int trials, int seed = 3) const;
+  QProcessEnvironment simulated_runtime(const QString& validation_file = {}) const;
+  std::vector<db::Session> sessions() const;
+  std::string db_path() const {
+    return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
+  }
+  static void require_simulated_runtime();
+
+  QTemporaryDir dir_;
+  std::int64_t patient_ = 0;
+};
+
+Run TestPlayModes::play(const QStringList& args, const QProcessEnvironment& env, int timeout_ms) {
+  QProcess p;
+  p.setProcessEnvironment(env);
+  p.start(QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play"), args);
+  Run r;
+  if (!p.waitForFinished(timeout_ms)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = QStringLiteral("egoreach-play did not end within %1 s").arg(timeout_ms / 1000);
+    return r;
+  }
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+QStringList TestPlayModes::session_args(const QString& game, int trials, int seed) const {
+  return {QStringLiteral("--game"),    game,
+          QStringLiteral("--db"),      QString::fromStdString(db_path()),
+          QStringLiteral("--patient"), QString::number(patient_),
+          QStringLiteral("--trials"),  QString::number(trials),
+          QStringLiteral("--seed"),    QString::number(seed)};
+}
+
+void TestPlayModes::require_simulated_runtime() {
+#ifndef EGOREACH_XR_RUNTIME_MANIFEST
+  QSKIP(
+      "no OpenXR runtime to play on: the simulated runtime (games/simxr) is not part of "
+      "this build and EGOREACH_XR_TEST_RUNTIME is not set");
+#endif
+}
+
+QProcessEnvironment TestPlayModes::simulated_runtime(const QString& validation_file) const {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+#ifdef EGOREACH_XR_RUNTIME_MANIFEST
+  env.insert(QStringLiteral("XR_RUNTIME_JSON"), QStringLiteral(EGOREACH_XR_RUNTIME_MANIFEST));
+#endif
+  env.insert(QStringLiteral("EGOREACH_SIMXR_EYE_SIZE"), QString::fromLatin1(kEyeSize));
+  if (!validation_file.isEmpty()) {
+    env.insert(QStringLiteral("XR_ENABLE_API_LAYERS"),
+               QStringLiteral("XR_APILAYER_LUNARG_core_validation"));
+    env.insert(QStringLiteral("XR_CORE_VALIDATION_FILE_NAME"), validation_file);
+  }
+  return env;
+}
+
+std::vector<db::Session> TestPlayModes::sessions() const {
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  if (!database)
+    return {};
+  auto list = db::SessionRepository(database.value())
+                  .list_for_patient(db::Principal::local_operator(), patient_);
+  return list ? list.value() : std::vector<db::Session>{};
+}
+
+void TestPlayModes::initTestCase() {
+  QVERIFY(dir_.isValid());
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY2(database.ok(), database.ok() ? "" : database.error().c_str());
+  const db::Principal op = db::Principal::local_operator();
+  db::PatientData patient;
+  patient.pseudonym = "X001";
+  patient.handedness = "right";
+  patient.affected_side = "right";
+  patient.height_m = 1.7;
+  auto id = db::PatientRepository(database.value()).create(op, patient);
+  QVERIFY(id.ok());
+  patient_ = id.value();
+  db::ProgramData program;
+  program.patient_id = patient_;
+  program.name = "headset";
+  program.games = {"reaching", "self-touch", "calibration"};
+  program.trials_per_session = 30;
+  program.gain_policy = "fixed";
+  program.gain_db = 1.5;
+  program.min_gain_db = -1.0;
+  program.max_gain_db = 2.0;
+  QVERIFY(db::ProgramRepository(database.value()).create(op, program).ok());
+}
+
+void TestPlayModes::no_runtime_writes_nothing_data() {
+  QTest::addColumn<bool>("display");
+  QTest::newRow("with the spectator window") << true;
+  QTest::newRow("headless, no display") << false;
+}
+
+void TestPlayModes::no_runtime_writes_nothing() {
+  QFETCH(bool, display);
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("XR_RUNTIME_JSON"), dir_.filePath(QStringLiteral("absent.json")));
+  if (!display)
+    env.remove(QStringLiteral("DISPLAY"));
+  const std::size_t before = sessions().size();
+  const Run r = play(session_args(QStringLiteral("reaching"), 2) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code != 0 && r.code != -1, qPrintable(r.err));
+  QVERIFY2(r.err.contains(QStringLiteral("no OpenXR runtime could be started")), qPrintable(r.err));
+  QVERIFY2(r.err.contains(QStringLiteral("XR_RUNTIME_JSON")), qPrintable(r.err));
+  QVERIFY(r.out.isEmpty());
+  QCOMPARE(sessions().size(), before);
+}
+
+void TestPlayModes::desktop_without_display_writes_nothing() {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+    env.remove(QString::fromLatin1(name));
+  const std::size_t before = sessions().size();
+  const Run r = play(session_args(QStringLiteral("reaching"), 2) + QStringList{"--desktop"}, env);
+  QCOMPARE(r.code, 1);
+  QVERIFY2(r.err.contains(QStringLiteral("--desktop needs a display")), qPrintable(r.err));
+  QCOMPARE(sessions().size(), before);
+}
+
+void TestPlayModes::every_game_plays_on_the_simulated_runtime_data() {
+  QTest::addColumn<QString>("game");
+  QTest::newRow("reaching") << QStringLiteral("reaching");
+  QTest::newRow("self-touch") << QStringLiteral("self-touch");
+  QTest::newRow("calibration") << QStringLiteral("calibration");
+}
+
+void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
+  require_simulated_runtime();
+  QFETCH(QString, game);
+  const QString validation = dir_.filePath(QStringLiteral("validation-%1.txt").arg(game));
+  QProcessEnvironment env = simulated_runtime(validation);
+  env.insert(QStringLiteral("XR_LOADER_DEBUG"), QStringLiteral("info"));  // says the layer loaded
+  const int trials = 3;
+  const Run r = play(session_args(game, trials) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  // Standard output, without the loader's own lines (XR_LOADER_DEBUG).
+  QStringList lines;
+  for (const QString& line : r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+    if (!line.contains(QStringLiteral("| OpenXR-Loader]")))
+      lines << line;
+  QVERIFY2(lines.size() > trials, qPrintable(r.out));
+  for (int n = 1; n <= trials; ++n)
+    QCOMPARE(lines[n - 1], QStringLiteral("committed trial %1").arg(n));
+  QVERIFY2(
+      (r.out + r.err)
+          .contains(QStringLiteral("succeeded loading layer XR_APILAYER_LUNARG_core_validation")),
+      qPrintable(r.out.left(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("eyes 240x264")), qPrintable(r.err.left(3000)));
+  QFile log(validation);
+  const QString messages =
+      log.open(QIODevice::ReadOnly) ? QString::fromLocal8Bit(log.readAll()).trimmed() : QString();
+  QVERIFY2(messages.isEmpty(), qPrintable(messages.left(3000)));
+
+  const std::vector<db::Session> all = sessions();
+  QVERIFY(!all.empty());
+  const db::Session& session = all.back();
+  QCOMPARE(session.game, game.toStdString());
+  QCOMPARE(session.status, db::SessionStatus::kCompleted);
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), session.id);
+  QVERIFY(stored.ok());
+  QCOMPARE(stored.value().size(), static_cast<std::size_t>(trials));
+  int successes = 0;
+  for (const db::Trial& t : stored.value()) {
+    QVERIFY(t.record.ended_at_ms > t.record.started_at_ms);
+    QVERIFY(t.record.gain_db >= -1.0 && t.record.gain_db <= 2.0);
+    if (game == QStringLiteral("calibration"))
+      QVERIFY(t.record.detected.has_value() || t.record.details_json.has_value());
+    if (t.record.success) {
+      ++successes;
+      QVERIFY(t.record.movement_time_s && *t.record.movement_time_s > 0.0);
+      QVERIFY(t.record.peak_speed_m_s && *t.record.peak_speed_m_s > 0.0);
+      QVERIFY(t.record.path_length_ratio && *t.record.path_length_ratio >= 1.0);
+      QVERIFY(t.record.sparc && *t.record.sparc < 0.0);
+    }
+    auto motion =
+        db::TrialRepository(database.value()).motion(db::Principal::local_operator(), t.id);
+    QVERIFY(motion.ok() && motion.value().has_value());
+  }
+  // The scripted patient reaches the targets the headset shows it.
+  QVERIFY2(successes >= 2, qPrintable(QString::number(successes)));
+}
+
+void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
+  require_simulated_runtime();
+  QTemporaryDir dump;
+  QVERIFY(dump.isValid());
+  QProcessEnvironment env = simulated_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP"), dump.path());
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP_EVERY"), QStringLiteral("3"));
+  // Seed 4 puts the first target ahead and a little to the right, in the eyes' view (the
+  // scripted patient keeps the head still).
+  const Run r = play(session_args(QStringLiteral("reaching"), 1, 4) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  const std::vector<db::Session> all = sessions();
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), all.back().id);
+  QVERIFY(stored.ok() && stored.value().size() == 1);
+  const db::TrialRecord& trial = stored.value().front().record;
+  const glm::vec3 target(trial.target_pos_world_m);
+
+  // The eyes' images are RGBA16F (the runtime lists no sRGB format), so linear colour: the
+  // active target's yellow (1, 0.85, 0.05 in sRGB) is (255, 177, 1) there, held green
+  // (0.15, 0.95, 0.30) is (5, 227, 23); skin (0.93, 0.69, 0.55) lit is red over green over
+  // blue.
+  const auto is_active = [](QColor c) {
+    return c.red() > 235 && c.green() > 150 && c.green() < 200 && c.blue() < 20;
+  };
+  const auto is_held = [](QColor c) { return c.red() < 30 && c.green() > 190 && c.blue() < 50; };
+  const auto is_skin = [](QColor c) {
+    return c.red() > c.green() + 12 && c.green() > c.blue() + 6 && c.red() > 60 &&
+           !(c.red() > 235 && c.blue() < 20);
+  };
+  int frames_with_target = 0, frames_held = 0;
+  const QStringList records =
+      QDir(dump.path()).entryList({QStringLiteral("frame-*.json")}, QDir::Files, QDir::Name);
+  QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
+  for (const QString& name : records) {
+    QFile file(dump.filePath(name));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonArray views =
+        QJsonDocument::fromJson(file.readAll()).object()[QStringLiteral("views")].toArray();
+    QCOMPARE(views.size(), 2);
+    std::array<std::optional<QPointF>, 2> found;
+    std::array<QPointF, 2> expected;
+    std::array<bool, 2> hand{}, held{};
+    for (int v = 0; v < 2; ++v) {
+      const QJsonObject view = views[v].toObject();
+      const QJsonArray p =
+          view[QStringLiteral("pose")].toObject()[QStringLiteral("position")].toArray();
+      const QJsonArray q =
+          view[QStringLiteral("pose")].toObject()[QStringLiteral("orientation")].toArray();
+      const glm::vec3 eye(static_cast<float>(p[0].toDouble()), static_cast<float>(p[1].toDouble()),
+                          static_cast<float>(p[2].toDouble()));
+      const glm::quat orientation(
+          static_cast<float>(q[3].toDouble()), static_cast<float>(q[0].toDouble()),
+          static_cast<float>(q[1].toDouble()), static_cast<float>(q[2].toDouble()));
+      const QJsonObject fov = view[QStringLiteral("fov")].toObject();
+      // The target in the eye's frame (-Z forward), then through the tangent field of view
+      // to the image (rows from the top).
+      const glm::vec3 local = glm::conjugate(orientation) * (target - eye);
+      QVERIFY(local.z < 0.0f);
+      const double tl = std::tan(fov[QStringLiteral("angle_left")].toDouble());
+      const double tr = std::tan(fov[QStringLiteral("angle_right")].toDouble());
+      const double tu = std::tan(fov[QStringLiteral("angle_up")].toDouble());
+      const double td = std::tan(fov[QStringLiteral("angle_down")].toDouble());
+      const double x = -local.x / local.z, y = -local.y / local.z;
+      const QImage image(dump.filePath(view[QStringLiteral("image")].toString()));
+      QVERIFY(!image.isNull());
+      expected[v] =
+          QPointF((x - tl) / (tr - tl) * image.width(), (tu - y) / (tu - td) * image.height());
+      // The target's pixels: their centroid is where it projects.
+      double sx = 0, sy = 0;
+      int n = 0, n_held = 0;
+      for (int row = 0; row < image.height(); ++row)
+        for (int col = 0; col < image.width(); ++col) {
+          const QColor c = image.pixelColor(col, row);
+          const bool h = is_held(c);
+          if (h || is_active(c)) {
+            sx += col + 0.5;
+            sy += row + 0.5;
+            ++n;
+            n_held += h ? 1 : 0;
+          }
+        }
+      if (n > 30)
+        found[v] = QPointF(sx / n, sy / n);
+      held[v] = n_held > n / 2;
+      // The hand near the target: skin within a hand's reach of it on the image.
+      const int reach_px = image.width() / 4;
+      for (int row = std::max(0, static_cast<int>(expected[v].y()) - reach_px);
+           row < std::min(image.height(), static_cast<int>(expected[v].y()) + reach_px) && !hand[v];
+           ++row)
+        for (int col = std::max(0, static_cast<int>(expected[v].x()) - reach_px);
+             col < std::min(image.width(), static_cast<int>(expected[v].x()) + reach_px); ++col)
+          if (is_skin(image.pixelColor(col, row))) {
+            hand[v] = true;
+            break;
+          }
+    }
+    if (!found[0] || !found[1])
+      continue;
+    ++frames_with_target;
+    for (int v = 0; v < 2; ++v) {
+      // The target is partly hidden by the hand at times: its centroid moves by a few pixels.
+      QVERIFY2(QLineF(*found[v], expected[v]).length() < 6.0,
+               qPrintable(QStringLiteral("%1 eye %2: target at %3,%4, expected %5,%6")
+                              .arg(name)
+                              .arg(v)
+                              .arg(found[v]->x())
+                              .arg(found[v]->y())
+                              .arg(expected[v].x())
+                              .arg(expected[v].y())));
+    }
+    // The eyes see it from 63 mm apart: in the left eye it lies farther right.
+    QVERIFY2(
+        found[0]->x() - found[1]->x() > 1.0,
+        qPrintable(QStringLiteral("%1: %2 vs %3").arg(name).arg(found[0]->x()).arg(found[1]->x())));
+    // While the target is held (green) the displayed palm is on it: the hand shows beside it.
+    if (held[0] && held[1]) {
+      ++frames_held;
+      QVERIFY2(hand[0] && hand[1],
+               qPrintable(name + QStringLiteral(": no hand at the held target")));
+    }
+  }
+  QVERIFY2(frames_with_target > 10, qPrintable(QString::number(frames_with_target)));
+  QVERIFY2(frames_held >= 1, qPrintable(QString::number(frames_held)));
+}
+
+void TestPlayModes::failing_runtime_interrupts_the_session() {
+  require_simulated_runtime();
+  QProcessEnvironment env = simulated_runtime();
+  // Long enough for a first trial at the scripted patient's pace, far too short for ten.
+  env.insert(QStringLiteral("EGOREACH_SIMXR_FAIL_AFTER_FRAMES"), QStringLiteral("900"));
+  const Run r = play(session_args(QStringLiteral("reaching"), 10) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 1, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("interrupted")), qPrintable(r.err.right(3000)));
+  const std::vector<db::Session> all = sessions();
+  const db::Session& session = all.back();
+  QCOMPARE(session.status, db::SessionStatus::kInterrupted);
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), session.id);
+  QVERIFY(stored.ok());
+  const int committed = static_cast<int>(r.out.count(QStringLiteral("committed trial")));
+  QVERIFY2(committed >= 1 && committed < 10, qPrintable(r.out));
+  QCOMPARE(static_cast<int>(stored.value().size()), committed);
+}
+
+QTEST_GUILESS_MAIN(TestPlayModes)
+#include "test_play_modes.moc"
