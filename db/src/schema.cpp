@@ -1,10 +1,13 @@
 #include "egoreach/db/schema.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
+#include "egoreach/db/row_checksums.h"
 #include "motion_migration.h"
 #include "sql.h"
+#include "stored_checksums.h"
 
 namespace egoreach::db {
 
@@ -18,12 +21,26 @@ struct Migration {
   // its own that each leave the database consistent, so that an interrupted conversion
   // resumes at the next open.
   Status (*convert)(const Database& db, const std::string& step) = nullptr;
+  // Work on the existing rows after the DDL, inside the migration's transaction.
+  Status (*rows)(const Database& db, std::string_view where) = nullptr;
 };
 
 Status convert_motion_recordings(const Database& db, const std::string& step) {
   auto report = detail::convert_legacy_recordings(db, step);
   if (!report)
     return make_error(report.error());
+  return {};
+}
+
+// Version 7: the checksums of whatever recordings and details exist when it runs (of the
+// bytes as stored, so of the format 2 recordings version 6 left), and the application id
+// that marks the file as an EgoReach database.
+Status add_row_checksums(const Database& db, std::string_view where) {
+  if (Status s = detail::fill_row_checksums(db, where); !s)
+    return s;
+  if (const std::string stamp = db.dialect().stamp_application_id(kApplicationId); !stamp.empty()) {
+    return detail::run_plain(db, stamp, where);
+  }
   return {};
 }
 
@@ -216,6 +233,16 @@ const std::vector<Migration>& migrations() {
       // Motion recordings in format 2 (compact, self-verifying; motion_format.h): no DDL,
       // the rows in format 1 are converted (motion_migration.h).
       {6, {}, false, convert_motion_recordings},
+      // Checksums of the stored bytes of each recording and each trial's details (SHA-256,
+      // hexadecimal; details_sha256 NULL with details), see egoreach/db/row_checksums.h.
+      {7,
+       {
+           "ALTER TABLE motion_recordings ADD COLUMN data_sha256 {TEXT}",
+           "ALTER TABLE trials ADD COLUMN details_sha256 {TEXT}",
+       },
+       false,
+       nullptr,
+       &add_row_checksums},
   };
   return list;
 }
@@ -229,6 +256,47 @@ Result<int> read_version(const Database& db) {
   return q.value().value(0).toInt();
 }
 
+// The tables the migrations up to `version` create ("CREATE TABLE <name> (").
+std::set<std::string> expected_tables(int version) {
+  std::set<std::string> out;
+  const std::string create = "CREATE TABLE ";
+  for (const Migration& m : migrations()) {
+    if (m.version > version)
+      break;
+    for (const char* ddl : m.ddl) {
+      const std::string text(ddl);
+      if (text.rfind(create, 0) == 0)
+        out.insert(
+            text.substr(create.size(), text.find_first_of(" (", create.size()) - create.size()));
+    }
+  }
+  return out;
+}
+
+Result<std::set<std::string>> existing_tables(const Database& db) {
+  auto q = detail::run(db, db.dialect().list_tables(), {}, "list of tables");
+  if (!q)
+    return make_error(q.error());
+  std::set<std::string> out;
+  while (q.value().next())
+    out.insert(detail::str(q.value().value(0).toString()));
+  if (Status s = detail::rows_read(db, q.value(), "list of tables"); !s)
+    return make_error(s.error());
+  out.erase("egoreach_schema_version");
+  return out;
+}
+
+std::string joined(const std::set<std::string>& names, std::size_t at_most = 5) {
+  std::string out;
+  std::size_t n = 0;
+  for (const std::string& name : names) {
+    if (n == at_most)
+      return out + ", ...";
+    out += (n++ > 0 ? ", " : "") + name;
+  }
+  return out;
+}
+
 }  // namespace
 
 int latest_schema_version() {
@@ -240,6 +308,54 @@ std::vector<int> schema_versions() {
   for (const Migration& m : migrations())
     out.push_back(m.version);
   return out;
+}
+
+Status check_egoreach_schema(const Database& db, bool allow_empty) {
+  const std::string where = db.location().describe();
+  auto version = db.schema_version();
+  if (!version)
+    return make_error(version.error());
+  const int v = version.value();
+  if (v > latest_schema_version()) {
+    return make_error(where + ": written by a newer EgoReach (schema version " + std::to_string(v) +
+                      ", this build knows up to " + std::to_string(latest_schema_version()) +
+                      "); refusing to open it so that nothing is lost");
+  }
+  auto tables = existing_tables(db);
+  if (!tables)
+    return make_error(where + ": not a readable database: " + tables.error());
+  if (v <= 0) {
+    if (!tables.value().empty()) {
+      return make_error(where + ": not an EgoReach database (no EgoReach schema version; it has " +
+                        "tables " + joined(tables.value()) + ")");
+    }
+    if (!allow_empty) {
+      return make_error(where +
+                        ": an empty database, not an initialised EgoReach database (it has no "
+                        "tables)");
+    }
+    return {};
+  }
+  std::set<std::string> missing;
+  for (const std::string& name : expected_tables(v)) {
+    if (tables.value().count(name) == 0)
+      missing.insert(name);
+  }
+  if (!missing.empty()) {
+    return make_error(where + ": not an EgoReach database (schema version " + std::to_string(v) +
+                      " but no table " + joined(missing) + ")");
+  }
+  if (v >= kRowChecksumVersion && !db.dialect().read_application_id().empty()) {
+    auto q = detail::run(db, db.dialect().read_application_id(), {}, where + ": application id");
+    if (!q)
+      return make_error(q.error());
+    if (!q.value().next() || q.value().value(0).toLongLong() != kApplicationId) {
+      return make_error(where +
+                        ": not an EgoReach database (its SQLite application id is not "
+                        "EgoReach's)");
+    }
+  }
+  return {};
 }
 
 Status migrate(const Database& db, int target_version) {
@@ -300,6 +416,10 @@ Status migrate(const Database& db, int target_version) {
         if (Status s = detail::run_plain(db, sql, step + ": audit_log guard"); !s)
           return s;
       }
+    }
+    if (m.rows != nullptr) {
+      if (Status s = m.rows(db, step); !s)
+        return s;
     }
     if (Status s = detail::run_plain(db, db.dialect().write_version(m.version), step); !s) {
       return s;

@@ -94,8 +94,8 @@ Result<std::array<bool, kEffectorCount>> effectors_from_options(const ArgumentLi
 Status proximity_exponent_from_options(const ArgumentList& args, float& k) {
   if (!args.has("proximity-exponent"))
     return {};
-  auto value =
-      args.number_in("proximity-exponent", kMinProximityExponent, kMaxProximityExponent, "0.25 to 8");
+  auto value = args.number_in("proximity-exponent", kMinProximityExponent, kMaxProximityExponent,
+                              "0.25 to 8");
   if (!value)
     return Error{value.error()};
   k = static_cast<float>(value.value());
