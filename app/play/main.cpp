@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <QGuiApplication>
@@ -101,14 +102,18 @@ int main(int argc, char** argv) {
     return fail(database.error());
   const db::Principal who = db::Principal::local_operator();
 
-  // The window system, for the desktop window or the headset's spectator window. Without a
-  // display a headset session runs headless; the desktop view cannot.
+  // The window system, for the desktop window or the headset's spectator window. The headset
+  // renders through OpenXR's Xlib binding, so its window needs X11; without it a headset
+  // session runs headless. The desktop view takes any display Qt has.
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  const bool x11 = has_environment("DISPLAY") &&
+                   (platform == nullptr || std::string_view(platform).starts_with("xcb"));
   const bool display = has_environment("DISPLAY") || has_environment("WAYLAND_DISPLAY") ||
                        has_environment("QT_QPA_PLATFORM");
   if (desktop && !display)
     return fail("--desktop needs a display (none is set: DISPLAY, WAYLAND_DISPLAY)");
   std::unique_ptr<QGuiApplication> application;
-  if (!headless && display)
+  if (desktop || (!headless && x11))
     application = std::make_unique<QGuiApplication>(argc, argv);
 
   Result<session::SessionResult> result = make_error("no mode");
@@ -118,7 +123,7 @@ int main(int argc, char** argv) {
     play::DesktopMode mode(options.motion_bvh);
     result = session::run_session(database.value(), who, options, mode);
   } else {
-    play::HeadsetMode mode(display);
+    play::HeadsetMode mode(x11);
     result = session::run_session(database.value(), who, options, mode);
   }
   if (!result)

@@ -15,10 +15,9 @@
 
 #include "egoreach/db/database.h"
 #include "egoreach/db/motion_format.h"
-#include "egoreach/db/patients.h"
-#include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "played_patient.h"
 
 using namespace egoreach;
 
@@ -61,27 +60,9 @@ void TestCliSimulateSession::initTestCase() {
   QVERIFY(dir_.isValid());
   auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
   QVERIFY2(database.ok(), database.ok() ? "" : database.error().c_str());
-  const db::Principal op = db::Principal::local_operator();
-  db::PatientData patient;
-  patient.pseudonym = "S001";
-  patient.handedness = "right";
-  patient.affected_side = "right";
-  patient.height_m = 1.7;
-  auto id = db::PatientRepository(database.value()).create(op, patient);
-  QVERIFY(id.ok());
+  auto id = test::create_played_patient(database.value(), "S001");
+  QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
   patient_ = id.value();
-  // Fixed +1.5 dB, limits [-1, +2] dB: the first session's change limit (1 dB from 0 dB)
-  // brings it to +1 dB.
-  db::ProgramData program;
-  program.patient_id = patient_;
-  program.name = "test";
-  program.games = {"reaching", "self-touch", "calibration"};
-  program.trials_per_session = 30;
-  program.gain_policy = "fixed";
-  program.gain_db = 1.5;
-  program.min_gain_db = -1.0;
-  program.max_gain_db = 2.0;
-  QVERIFY(db::ProgramRepository(database.value()).create(op, program).ok());
 }
 
 void TestCliSimulateSession::each_game_commits_every_trial_data() {

@@ -18,10 +18,9 @@
 #include <glm/vec3.hpp>
 
 #include "egoreach/db/database.h"
-#include "egoreach/db/patients.h"
-#include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "played_patient.h"
 
 using namespace egoreach;
 
@@ -124,25 +123,9 @@ void TestPlayModes::initTestCase() {
   QVERIFY(dir_.isValid());
   auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
   QVERIFY2(database.ok(), database.ok() ? "" : database.error().c_str());
-  const db::Principal op = db::Principal::local_operator();
-  db::PatientData patient;
-  patient.pseudonym = "X001";
-  patient.handedness = "right";
-  patient.affected_side = "right";
-  patient.height_m = 1.7;
-  auto id = db::PatientRepository(database.value()).create(op, patient);
-  QVERIFY(id.ok());
+  auto id = test::create_played_patient(database.value(), "X001");
+  QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
   patient_ = id.value();
-  db::ProgramData program;
-  program.patient_id = patient_;
-  program.name = "headset";
-  program.games = {"reaching", "self-touch", "calibration"};
-  program.trials_per_session = 30;
-  program.gain_policy = "fixed";
-  program.gain_db = 1.5;
-  program.min_gain_db = -1.0;
-  program.max_gain_db = 2.0;
-  QVERIFY(db::ProgramRepository(database.value()).create(op, program).ok());
 }
 
 void TestPlayModes::no_runtime_writes_nothing_data() {
@@ -190,6 +173,9 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
   const QString validation = dir_.filePath(QStringLiteral("validation-%1.txt").arg(game));
   QProcessEnvironment env = simulated_runtime(validation);
   env.insert(QStringLiteral("XR_LOADER_DEBUG"), QStringLiteral("info"));  // says the layer loaded
+  // Every calibration trial ends with the detection question, answered on the headset's
+  // panel (pointing at Yes or No and pressing select).
+  const bool calibration = game == QStringLiteral("calibration");
   const int trials = 3;
   const Run r = play(session_args(game, trials) + QStringList{"--xr"}, env);
   QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
@@ -222,12 +208,11 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
                     .list_for_session(db::Principal::local_operator(), session.id);
   QVERIFY(stored.ok());
   QCOMPARE(stored.value().size(), static_cast<std::size_t>(trials));
-  int successes = 0;
+  int successes = 0, answered = 0;
   for (const db::Trial& t : stored.value()) {
     QVERIFY(t.record.ended_at_ms > t.record.started_at_ms);
     QVERIFY(t.record.gain_db >= -1.0 && t.record.gain_db <= 2.0);
-    if (game == QStringLiteral("calibration"))
-      QVERIFY(t.record.detected.has_value() || t.record.details_json.has_value());
+    answered += t.record.detected.has_value() ? 1 : 0;
     if (t.record.success) {
       ++successes;
       QVERIFY(t.record.movement_time_s && *t.record.movement_time_s > 0.0);
@@ -239,8 +224,9 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
         db::TrialRepository(database.value()).motion(db::Principal::local_operator(), t.id);
     QVERIFY(motion.ok() && motion.value().has_value());
   }
-  // The scripted patient reaches the targets the headset shows it.
+  // The scripted patient reaches the targets the headset shows it, and answers what it asks.
   QVERIFY2(successes >= 2, qPrintable(QString::number(successes)));
+  QCOMPARE(answered, calibration ? trials : 0);
 }
 
 void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
