@@ -37,6 +37,16 @@ constexpr const char* kEyeSize = "240x264";
 
 }  // namespace
 
+// The tests that play need a runtime (QSKIP must be in the test function itself).
+#ifdef EGOREACH_XR_RUNTIME_MANIFEST
+#define SKIP_WITHOUT_RUNTIME()
+#else
+#define SKIP_WITHOUT_RUNTIME()                                                            \
+  QSKIP(                                                                                  \
+      "no OpenXR runtime to play on: the simulated runtime (games/simxr) is not part of " \
+      "this build and EGOREACH_XR_TEST_RUNTIME is not set")
+#endif
+
 class TestPlayModes : public QObject {
   Q_OBJECT
  private slots:
@@ -57,7 +67,6 @@ class TestPlayModes : public QObject {
   std::string db_path() const {
     return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
   }
-  static void require_simulated_runtime();
 
   QTemporaryDir dir_;
   std::int64_t patient_ = 0;
@@ -86,14 +95,6 @@ QStringList TestPlayModes::session_args(const QString& game, int trials, int see
           QStringLiteral("--patient"), QString::number(patient_),
           QStringLiteral("--trials"),  QString::number(trials),
           QStringLiteral("--seed"),    QString::number(seed)};
-}
-
-void TestPlayModes::require_simulated_runtime() {
-#ifndef EGOREACH_XR_RUNTIME_MANIFEST
-  QSKIP(
-      "no OpenXR runtime to play on: the simulated runtime (games/simxr) is not part of "
-      "this build and EGOREACH_XR_TEST_RUNTIME is not set");
-#endif
 }
 
 QProcessEnvironment TestPlayModes::simulated_runtime(const QString& validation_file) const {
@@ -168,7 +169,7 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime_data() {
 }
 
 void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
-  require_simulated_runtime();
+  SKIP_WITHOUT_RUNTIME();
   QFETCH(QString, game);
   const QString validation = dir_.filePath(QStringLiteral("validation-%1.txt").arg(game));
   QProcessEnvironment env = simulated_runtime(validation);
@@ -230,7 +231,7 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
 }
 
 void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
-  require_simulated_runtime();
+  SKIP_WITHOUT_RUNTIME();
   QTemporaryDir dump;
   QVERIFY(dump.isValid());
   QProcessEnvironment env = simulated_runtime();
@@ -358,7 +359,7 @@ void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
 }
 
 void TestPlayModes::failing_runtime_interrupts_the_session() {
-  require_simulated_runtime();
+  SKIP_WITHOUT_RUNTIME();
   QProcessEnvironment env = simulated_runtime();
   // Long enough for a first trial at the scripted patient's pace, far too short for ten.
   env.insert(QStringLiteral("EGOREACH_SIMXR_FAIL_AFTER_FRAMES"), QStringLiteral("900"));
