@@ -9,7 +9,6 @@ add_library(egoreach_xr STATIC
   headset_input.cpp
   headset_presenter.cpp
   headset_session.cpp
-  seated_arms_solver.cpp
   session_lifecycle.cpp
   swapchain_format.cpp
   target_reached.cpp

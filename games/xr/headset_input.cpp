@@ -53,7 +53,7 @@ Status HeadsetInput::seat_patient(const tracking::DevicePose& head) {
   const JointIndex root = 0;
   calibration_pose_.local_rotations[root] = turn * seated_.local_rotations[root];
   calibration_pose_.local_translations_m[root] = turn * seated_.local_translations_m[root] + shift;
-  auto solver = SeatedArmsSolver::create(skeleton_, calibration_pose_, mounts_);
+  auto solver = tracking::UpperBodySolver::create(skeleton_, calibration_pose_, mounts_);
   if (!solver)
     return Error{"headset: " + solver.error()};
   solver_.emplace(std::move(solver).value());
@@ -98,7 +98,7 @@ void HeadsetInput::pose_at(double, Pose& pose) {
     pose = calibration_pose_;  // before the headset sees the head: the seated pose
     return;
   }
-  solver_->solve(devices_, pose);
+  (void)solver_->solve(devices_, pose);
 }
 
 bool HeadsetInput::tracking_valid(double) const {

@@ -1,7 +1,7 @@
 #pragma once
 // The patient in the headset as the session's input. Each frame, every device the headset
 // tracks, located at the frame's predicted display time, becomes the patient's pose through
-// the seated arms solver (seated_arms_solver.h) on the patient's skeleton: the
+// core's upper-body solver (tracking/upper_body_solver.h) on the patient's skeleton: the
 // default humanoid at the patient's height, seated where the headset first sees the head
 // (the seated pose turned and moved so that its eyes meet the headset's). The detection
 // question is answered by pointing a controller's aim ray at the panel's Yes or No and
@@ -15,10 +15,10 @@
 #include "egoreach/core/body/body_model.h"
 #include "egoreach/core/task/thesis_targets.h"
 #include "egoreach/core/tracking/headset_model.h"
+#include "egoreach/core/tracking/upper_body_solver.h"
 #include "framework/input_source.h"
 #include "render/question_panel.h"
 #include "xr/headset_session.h"
-#include "xr/seated_arms_solver.h"
 
 namespace egoreach::xr {
 
@@ -53,7 +53,7 @@ class HeadsetInput final : public games::InputSource {
   Pose seated_;  // the default seated pose, at the origin facing +Z
   BodyModel body_;
   tracking::HeadsetModel mounts_;
-  std::optional<SeatedArmsSolver> solver_;
+  std::optional<tracking::UpperBodySolver> solver_;
   Pose calibration_pose_;  // the seated pose where the patient sits
   tracking::TrackedDevices devices_;
   bool valid_ = false;

@@ -11,5 +11,6 @@ function(egoreach_add_benchmark name)
 endfunction()
 
 egoreach_add_benchmark(bench_motion_pipeline core/bench_motion_pipeline.cpp)
+egoreach_add_benchmark(bench_upper_body_solver core/bench_upper_body_solver.cpp)
 add_subdirectory(db)
 add_subdirectory(games)
