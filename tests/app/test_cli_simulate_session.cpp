@@ -1,9 +1,10 @@
 // egoreach-cli simulate-session and egoreach-play --headless (SPEC section 8) as real
 // processes on a real database: every trial of each game committed with its metrics and
 // motion as "committed trial <n>" is printed, the session completed; a game killed with
-// SIGKILL mid-session keeps its committed trials and is found interrupted; the modes this
-// build lacks fail with a clear message. Every committed trial carries its complete record
-// (trials.details): targets, both hands' metrics per reach with the rules, the displayed hand.
+// SIGKILL mid-session keeps its committed trials and is found interrupted; unknown games and
+// patients are refused (the --xr and --desktop modes: test_play_modes). Every committed trial
+// carries its complete record (trials.details): targets, both hands' metrics per reach with the
+// rules, the displayed hand.
 #include <QtTest>
 
 #include <QJsonArray>
@@ -14,10 +15,9 @@
 
 #include "egoreach/db/database.h"
 #include "egoreach/db/motion_format.h"
-#include "egoreach/db/patients.h"
-#include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "played_patient.h"
 
 using namespace egoreach;
 
@@ -28,7 +28,7 @@ class TestCliSimulateSession : public QObject {
   void each_game_commits_every_trial_data();
   void each_game_commits_every_trial();
   void killed_game_keeps_committed_trials_and_is_interrupted();
-  void list_games_and_unavailable_modes();
+  void list_games_and_refused_sessions();
 
  private:
   struct Run {
@@ -60,27 +60,9 @@ void TestCliSimulateSession::initTestCase() {
   QVERIFY(dir_.isValid());
   auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
   QVERIFY2(database.ok(), database.ok() ? "" : database.error().c_str());
-  const db::Principal op = db::Principal::local_operator();
-  db::PatientData patient;
-  patient.pseudonym = "S001";
-  patient.handedness = "right";
-  patient.affected_side = "right";
-  patient.height_m = 1.7;
-  auto id = db::PatientRepository(database.value()).create(op, patient);
-  QVERIFY(id.ok());
+  auto id = test::create_played_patient(database.value(), "S001");
+  QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
   patient_ = id.value();
-  // Fixed +1.5 dB, limits [-1, +2] dB: the first session's change limit (1 dB from 0 dB)
-  // brings it to +1 dB.
-  db::ProgramData program;
-  program.patient_id = patient_;
-  program.name = "test";
-  program.games = {"reaching", "self-touch", "calibration"};
-  program.trials_per_session = 30;
-  program.gain_policy = "fixed";
-  program.gain_db = 1.5;
-  program.min_gain_db = -1.0;
-  program.max_gain_db = 2.0;
-  QVERIFY(db::ProgramRepository(database.value()).create(op, program).ok());
 }
 
 void TestCliSimulateSession::each_game_commits_every_trial_data() {
@@ -345,7 +327,7 @@ void TestCliSimulateSession::killed_game_keeps_committed_trials_and_is_interrupt
   }
 }
 
-void TestCliSimulateSession::list_games_and_unavailable_modes() {
+void TestCliSimulateSession::list_games_and_refused_sessions() {
   Run r = run(QStringLiteral("egoreach-play"), {QStringLiteral("--list-games")});
   QCOMPARE(r.code, 0);
   QStringList names;
@@ -354,14 +336,6 @@ void TestCliSimulateSession::list_games_and_unavailable_modes() {
   QCOMPARE(names, (QStringList{QStringLiteral("calibration"), QStringLiteral("reaching"),
                                QStringLiteral("self-touch")}));
   const QString db = QString::fromStdString(db_path());
-  const QStringList base = {QStringLiteral("--game"),    QStringLiteral("reaching"),
-                            QStringLiteral("--db"),      db,
-                            QStringLiteral("--patient"), QString::number(patient_)};
-  for (const char* mode : {"--xr", "--desktop"}) {
-    r = run(QStringLiteral("egoreach-play"), base + QStringList{QString::fromUtf8(mode)});
-    QVERIFY(r.code != 0);
-    QVERIFY2(r.err.contains(QStringLiteral("not available in this build")), qPrintable(r.err));
-  }
   r = run(QStringLiteral("egoreach-cli"),
           {QStringLiteral("simulate-session"), QStringLiteral("--db"), db,
            QStringLiteral("--patient"), QString::number(patient_), QStringLiteral("--game"),
