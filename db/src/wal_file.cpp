@@ -89,13 +89,18 @@ Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page
   const std::uint32_t salt1 = be32(&header[16]);
   const std::uint32_t salt2 = be32(&header[20]);
 
-  // Walk the frames as SQLite's recovery does: stop at the first frame with other salts
-  // or a broken checksum chain; what counts is up to the last commit frame before it.
+  // Walk the frames as SQLite's recovery does: stop at the first frame with other salts, a
+  // zero page number or a broken checksum chain; what counts is up to the last commit frame
+  // before it. Frames of an earlier generation of the log (other salts) may follow.
+  enum class Frame { kEnd, kOtherLog, kOurs };
   std::vector<unsigned char> frame(kFrameHeaderBytes + summary.page_size);
   auto read_frame = [&] {
     in.read(reinterpret_cast<char*>(frame.data()), static_cast<std::streamsize>(frame.size()));
-    return in.gcount() == static_cast<std::streamsize>(frame.size()) && be32(&frame[0]) != 0 &&
-           be32(&frame[8]) == salt1 && be32(&frame[12]) == salt2;
+    if (in.gcount() != static_cast<std::streamsize>(frame.size()))
+      return Frame::kEnd;
+    return be32(&frame[0]) != 0 && be32(&frame[8]) == salt1 && be32(&frame[12]) == salt2
+               ? Frame::kOurs
+               : Frame::kOtherLog;
   };
   auto checksum_after = [&](Checksum seed) {
     seed.add(frame.data(), 8, big_endian);
@@ -104,8 +109,9 @@ Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page
   };
   Checksum chain = header_sum;
   std::uint32_t frames = 0;
+  Frame read = Frame::kEnd;
   bool broken = false;
-  while (read_frame()) {
+  while ((read = read_frame()) == Frame::kOurs) {
     const Checksum next = checksum_after(chain);
     if (!next.equals(&frame[16])) {
       broken = true;
@@ -118,29 +124,29 @@ Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page
       ++summary.transactions;
     }
   }
-  if (!broken)
+  if (read == Frame::kEnd)
     return summary;
-  // SQLite drops everything from a frame that fails its checksum. Past it, each frame can
-  // still be checked against the checksum stored in the frame before. Only the last
+  // SQLite drops everything from the frame that ended the walk. Past it, each frame of this
+  // log can still be checked against the checksum stored in the frame before. Only the last
   // transaction can be cut short by a crash (each commit is flushed before the next
-  // transaction starts), so intact commits of two more transactions after the break mean
-  // the log was damaged after it was written: refuse rather than let them be dropped.
+  // transaction starts), so intact commits of two more transactions after the end mean the
+  // log was damaged after it was written (a checksum, a salt or a page number): refuse
+  // rather than let them be dropped.
   const std::uint32_t bad_frame = frames + 1;
+  const std::string why = broken ? " fails its checksum" : " has a damaged salt or page number";
   Checksum stored;
   stored.s1 = be32(&frame[16]);
   stored.s2 = be32(&frame[20]);
   int later_commits = 0;
-  while (read_frame()) {
-    const Checksum next = checksum_after(stored);
-    if (next.equals(&frame[16]) && be32(&frame[4]) != 0)
+  while ((read = read_frame()) != Frame::kEnd) {
+    if (read == Frame::kOurs && checksum_after(stored).equals(&frame[16]) && be32(&frame[4]) != 0)
       ++later_commits;
     stored.s1 = be32(&frame[16]);
     stored.s2 = be32(&frame[20]);
   }
   if (later_commits >= 2) {
     return make_error(path + ": the write-ahead log of " + db_path + " is damaged: frame " +
-                      std::to_string(bad_frame) + " fails its checksum, and " +
-                      std::to_string(later_commits) +
+                      std::to_string(bad_frame) + why + ", and " + std::to_string(later_commits) +
                       " committed transactions after it would be dropped; nothing was changed: "
                       "restore the database from a backup, or move the -wal away to open it "
                       "without them");

@@ -11,10 +11,13 @@
 // record may appear beside them); db check reports damage for every content, truncated
 // and foreign-wal case, and for every case where the content can no longer be read; after
 // a check that found damage, writes are refused; an export that fails names the problem.
-// Fixed seed, a budget of about a minute; the counts are printed at the end.
+// Fixed seed, a budget of about a minute (EGOREACH_FUZZ_SECONDS overrides it); the counts
+// are printed at the end.
 #include <QtTest>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -53,7 +56,6 @@ class TestCliDbFuzz : public QObject {
 
 namespace {
 
-constexpr auto kBudget = std::chrono::seconds(60);
 constexpr std::uint32_t kSeed = 20240607;
 constexpr int kPageSize = 4096;
 // The transactions of the log a killed game left, one patient each.
@@ -218,9 +220,12 @@ void TestCliDbFuzz::corrupted_copies_never_crash_a_command_nor_change_a_file() {
   const Dump original = dump_of(clinic_);
   QVERIFY(original.readable);
   std::mt19937 rng(kSeed);
+  const char* seconds = std::getenv("EGOREACH_FUZZ_SECONDS");
+  const auto budget =
+      std::chrono::duration<double>(seconds ? std::max(1.0, std::atof(seconds)) : 60.0);
   const auto start = std::chrono::steady_clock::now();
   int n = 0;
-  for (; std::chrono::steady_clock::now() - start < kBudget; ++n) {
+  for (; std::chrono::steady_clock::now() - start < budget; ++n) {
     const std::string kind = kinds[n % 5];
     const std::string folder = dir_.filePath(QStringLiteral("case%1").arg(n)).toStdString();
     fs::create_directories(folder);

@@ -334,6 +334,28 @@ void TestReadOnlyOpen::logs_that_cannot_be_the_databases_are_refused() {
     QVERIFY2(db.error().find("is damaged: frame 1 fails its checksum") != std::string::npos,
              db.error().c_str());
   }
+  // Damage in frame 1's header outside the checksummed bytes: a salt, or a zero page number.
+  // SQLite takes either as the end of the log and would drop the five transactions.
+  for (const std::size_t at : {std::size_t{32 + 8}, std::size_t{32 + 15}}) {
+    std::string salt = good_log;
+    salt[at] = static_cast<char>(salt[at] ^ 0x01);
+    write_bytes(five + "-wal", salt);
+    auto db = Database::open(DatabaseLocation::sqlite(five), read_only());
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("is damaged: frame 1 has a damaged salt or page number") !=
+                 std::string::npos,
+             db.error().c_str());
+  }
+  std::string zero_page = good_log;
+  zero_page.replace(32, 4, std::string(4, '\0'));
+  write_bytes(five + "-wal", zero_page);
+  {
+    auto db = Database::open(DatabaseLocation::sqlite(five), read_only());
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("is damaged: frame 1 has a damaged salt or page number") !=
+                 std::string::npos,
+             db.error().c_str());
+  }
   std::string late = good_log;
   const std::size_t last = 32 + (frames - 1) * frame_bytes + 24 + 100;
   late[last] = static_cast<char>(late[last] ^ 0x20);
