@@ -32,6 +32,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test Sql)
 add_subdirectory(core)
 add_subdirectory(db)
 add_subdirectory(games)
+add_subdirectory(therapist-ui)
 add_subdirectory(app)
 
 if(EGOREACH_BUILD_TESTS)

@@ -49,3 +49,22 @@ egoreach_target_warnings(egoreach-cli)
 add_executable(egoreach-play play/main.cpp)
 target_link_libraries(egoreach-play PRIVATE egoreach::cli_commands egoreach::session)
 egoreach_target_warnings(egoreach-play)
+
+# The therapist dashboard (SPEC section 8): Qt Widgets screens of therapist-ui, with the
+# English source and its French, German and Italian translations compiled into the
+# executable (translations/, Qt Linguist; `cmake --build build --target update_translations`
+# refreshes the .ts files from the sources).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets LinguistTools)
+add_executable(egoreach dashboard/main.cpp)
+target_link_libraries(egoreach PRIVATE egoreach::therapist_ui)
+egoreach_target_warnings(egoreach)
+set(EGOREACH_TS_FILES
+  ${PROJECT_SOURCE_DIR}/translations/egoreach_en.ts
+  ${PROJECT_SOURCE_DIR}/translations/egoreach_fr.ts
+  ${PROJECT_SOURCE_DIR}/translations/egoreach_de.ts
+  ${PROJECT_SOURCE_DIR}/translations/egoreach_it.ts)
+qt_add_translations(egoreach
+  TS_FILES ${EGOREACH_TS_FILES}
+  SOURCES ${EGOREACH_THERAPIST_UI_PATHS} dashboard/main.cpp
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)

@@ -34,6 +34,7 @@ add_library(egoreach_db STATIC
   src/patient_record.cpp
   src/patients.cpp
   src/principal.cpp
+  src/program_gain.cpp
   src/programs.cpp
   src/questionnaires.cpp
   src/recording_writer.cpp

@@ -1,0 +1,30 @@
+#pragma once
+// How a program's gain fields become the gain policy of core/calibration, and what the
+// database knows that the policy needs (the latest calibrated JND, the earlier sessions'
+// outcomes). Shared by whatever shows or plays the next session, so that the gain the
+// dashboard announces is the gain the game uses.
+//
+// Program gain policies: "fixed" -> FixedGainPolicy(gain_db); "below_jnd" -> 80 % of the
+// amplification JND; "progressive" -> PerformanceGainPolicy starting at gain_db. Safety
+// limits: max amplification = max(0, max_gain_db), max hindrance = max(0, -min_gain_db),
+// max change between sessions 1 dB (the program has no such field yet).
+
+#include <cstdint>
+
+#include "egoreach/core/calibration/gain_policy.h"
+#include "egoreach/core/result.h"
+#include "egoreach/db/database.h"
+#include "egoreach/db/principal.h"
+#include "egoreach/db/programs.h"
+
+namespace egoreach::db {
+
+calibration::GainPolicy program_gain_policy(const ProgramData& program);
+calibration::SafetyLimits program_safety_limits(const ProgramData& program);
+
+// The latest calibration's JND (as the amplification JND) and every earlier session with
+// trials, oldest first. Staff, or the kiosk of that patient.
+Result<calibration::GainInputs> load_gain_inputs(const Database& db, const Principal& who,
+                                                 std::int64_t patient_id);
+
+}  // namespace egoreach::db

@@ -1,0 +1,56 @@
+#include "egoreach/db/program_gain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/trials.h"
+
+namespace egoreach::db {
+
+calibration::GainPolicy program_gain_policy(const ProgramData& program) {
+  if (program.gain_policy == "below_jnd")
+    return calibration::JndRelativeGainPolicy{calibration::DistortionSign::amplify, 0.8};
+  if (program.gain_policy == "progressive") {
+    calibration::PerformanceGainPolicy policy;
+    policy.initial_gain_db = program.gain_db;
+    return policy;
+  }
+  return calibration::FixedGainPolicy{program.gain_db};
+}
+
+calibration::SafetyLimits program_safety_limits(const ProgramData& program) {
+  calibration::SafetyLimits limits;
+  limits.max_amplification_db = std::max(0.0, program.max_gain_db);
+  limits.max_hindrance_db = std::max(0.0, -program.min_gain_db);
+  limits.max_change_db = 1.0;
+  return limits;
+}
+
+Result<calibration::GainInputs> load_gain_inputs(const Database& db, const Principal& who,
+                                                 std::int64_t patient_id) {
+  calibration::GainInputs inputs;
+  auto latest = CalibrationRepository(db).latest(who, patient_id);
+  if (!latest)
+    return Error{latest.error()};
+  if (latest.value() && latest.value()->data.jnd_db) {
+    inputs.amplification_jnd_db = *latest.value()->data.jnd_db;
+    inputs.amplification_jnd_censoring = latest.value()->data.jnd_censoring;
+  }
+  auto history = TrialRepository(db).progress(who, patient_id);
+  if (!history)
+    return Error{history.error()};
+  for (const SessionProgress& s : history.value()) {
+    if (s.trial_count == 0)
+      continue;
+    calibration::SessionOutcome outcome;
+    outcome.gain_db = s.mean_gain_db.value_or(0.0);
+    outcome.trials = static_cast<int>(s.trial_count);
+    outcome.successes =
+        static_cast<int>(std::lround(s.success_rate * static_cast<double>(s.trial_count)));
+    inputs.history.push_back(outcome);
+  }
+  return inputs;
+}
+
+}  // namespace egoreach::db

@@ -1,0 +1,44 @@
+# egoreach::therapist_ui: the therapist dashboard's screens (Qt 6 Widgets + Charts) on
+# core and db. Games run in their own process (egoreach-play), so this library never links
+# games or OpenXR. Areas are folders; the executable egoreach (app/dashboard) wires it and
+# owns the translations.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
+
+set(EGOREACH_THERAPIST_UI_SOURCES
+  common/form_errors.cpp
+  common/game_process.cpp
+  common/display_text.cpp
+  login/login_dialog.cpp
+  login/first_run_dialog.cpp
+  login/idle_lock.cpp
+  login/lock_page.cpp
+  patients/patient_list_model.cpp
+  patients/patient_filter_model.cpp
+  patients/patient_list_page.cpp
+  patients/patient_form.cpp
+  patients/patient_page.cpp
+  programs/program_checks.cpp
+  programs/program_page.cpp
+  progress/progress_page.cpp
+  sessions/trial_table_model.cpp
+  sessions/session_page.cpp
+  admin/audit_log_model.cpp
+  admin/admin_page.cpp
+  kiosk/kiosk_page.cpp
+  questionnaires/questionnaires_page.cpp
+  main_window.cpp
+  settings/dashboard_settings.cpp
+)
+set(EGOREACH_THERAPIST_UI_SOURCES ${EGOREACH_THERAPIST_UI_SOURCES} PARENT_SCOPE)
+list(TRANSFORM EGOREACH_THERAPIST_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/
+  OUTPUT_VARIABLE EGOREACH_THERAPIST_UI_PATHS)
+set(EGOREACH_THERAPIST_UI_PATHS ${EGOREACH_THERAPIST_UI_PATHS} PARENT_SCOPE)
+
+add_library(egoreach_therapist_ui STATIC ${EGOREACH_THERAPIST_UI_SOURCES})
+add_library(egoreach::therapist_ui ALIAS egoreach_therapist_ui)
+set_target_properties(egoreach_therapist_ui PROPERTIES AUTOMOC ON)
+target_include_directories(egoreach_therapist_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(egoreach_therapist_ui
+  PUBLIC egoreach::core egoreach::db Qt6::Widgets Qt6::Charts
+  PRIVATE Qt6::Concurrent)
+egoreach_target_warnings(egoreach_therapist_ui)

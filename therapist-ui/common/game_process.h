@@ -1,0 +1,52 @@
+#pragma once
+// A game played in its own process (egoreach-play), so that a crash or a headset failure
+// in the game never takes the dashboard down. Standard output is read line by line as the
+// game writes it; an exit that is not a clean 0 is reported with the game's last error.
+
+#include <cstdint>
+
+#include <QObject>
+#include <QProcess>
+#include <QStringList>
+
+namespace egoreach::ui {
+
+struct GameLaunch {
+  QString game;
+  QString database_path;
+  std::int64_t patient_id = 0;
+  int trials = 0;  // 0: the program's count
+  QString mode = QStringLiteral("--headless");
+};
+
+class GameProcess : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit GameProcess(QString executable, QObject* parent = nullptr);
+  ~GameProcess() override;
+
+  void start(const GameLaunch& launch);
+  bool running() const;
+  // Asks the game to end (SIGTERM), then kills it if it has not ended within timeout_ms.
+  void stop(int timeout_ms = 3000);
+  qint64 process_id() const;
+
+  // The games the runner offers (egoreach-play --list-games), name first on each line.
+  static QStringList list_games(const QString& executable);
+
+ signals:
+  void output_line(const QString& line);
+  // ok: exit status 0; otherwise `problem` says what happened (crash, signal, error text).
+  void ended(bool ok, const QString& problem);
+
+ private:
+  void read_output();
+  void on_finished(int exit_code, QProcess::ExitStatus status);
+
+  QString executable_;
+  QProcess process_;
+  QByteArray pending_;
+};
+
+}  // namespace egoreach::ui

@@ -1,0 +1,78 @@
+#include "kiosk/kiosk_page.h"
+
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "common/display_text.h"
+#include "common/game_process.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
+
+namespace egoreach::ui {
+
+KioskPage::KioskPage(const DashboardContext& context, QWidget* parent)
+    : QWidget(parent), context_(context) {
+  auto* layout = new QVBoxLayout(this);
+  layout->addStretch();
+  auto* title = new QLabel;
+  QFont big = title->font();
+  big.setPointSizeF(big.pointSizeF() * 1.8);
+  title->setFont(big);
+  title->setAlignment(Qt::AlignCenter);
+  layout->addWidget(title);
+  status_ = new QLabel;
+  status_->setAlignment(Qt::AlignCenter);
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+
+  const db::Principal& who = context_.principal;
+  const std::int64_t patient = who.patient_id.value_or(0);
+  auto program = db::ProgramRepository(*context_.database).active_for_patient(who, patient);
+  title->setText(tr("Hello! Today's exercises"));
+  if (program && program.value()) {
+    trials_ = program.value()->data.trials_per_session;
+    for (const std::string& g : program.value()->data.games)
+      games_ << qs(g);
+  }
+  if (games_.isEmpty())
+    status_->setText(tr("Nothing is prescribed for today. Please ask your therapist."));
+  for (const QString& game : games_) {
+    auto* button = new QPushButton(tr("Start: %1").arg(game));
+    button->setMinimumHeight(64);
+    button->setFont(big);
+    layout->addWidget(button, 0, Qt::AlignHCenter);
+    buttons_.push_back(button);
+    connect(button, &QPushButton::clicked, this, [this, game] { start(game); });
+  }
+  layout->addStretch();
+  game_ = new GameProcess(context_.play_executable, this);
+  connect(game_, &GameProcess::ended, this, [this](bool ok, const QString& problem) {
+    status_->setText(ok ? tr("Well done, the session is over.") : problem);
+    for (QPushButton* b : buttons_)
+      b->setEnabled(true);
+  });
+}
+
+KioskPage::~KioskPage() = default;
+
+bool KioskPage::start(const QString& game) {
+  if (!games_.contains(game) || game_->running())
+    return false;
+  for (QPushButton* b : buttons_)
+    b->setEnabled(false);
+  status_->setText(tr("The session is running…"));
+  GameLaunch launch;
+  launch.game = game;
+  launch.database_path = qs(context_.database->location().sqlite_path);
+  launch.patient_id = context_.principal.patient_id.value_or(0);
+  launch.trials = trials_;
+  game_->start(launch);
+  return true;
+}
+
+QString KioskPage::status_text() const {
+  return status_->text();
+}
+
+}  // namespace egoreach::ui

@@ -1,0 +1,91 @@
+#include "patients/patient_list_page.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "common/display_text.h"
+#include "patients/patient_filter_model.h"
+#include "patients/patient_list_model.h"
+
+namespace egoreach::ui {
+
+PatientListPage::PatientListPage(const DashboardContext& context, QWidget* parent)
+    : QWidget(parent), context_(context) {
+  auto* layout = new QVBoxLayout(this);
+  auto* bar = new QHBoxLayout;
+  auto* search_label = new QLabel(tr("&Search:"));
+  search_ = new QLineEdit;
+  search_->setObjectName(QStringLiteral("patient_search"));
+  search_->setPlaceholderText(tr("Pseudonym"));
+  search_->setAccessibleName(tr("Search patients by pseudonym"));
+  search_->setClearButtonEnabled(true);
+  search_label->setBuddy(search_);
+  auto* new_button = new QPushButton(tr("&New patient…"));
+  new_button->setObjectName(QStringLiteral("new_patient"));
+  auto* open_button = new QPushButton(tr("&Open"));
+  bar->addWidget(search_label);
+  bar->addWidget(search_, 1);
+  bar->addWidget(open_button);
+  bar->addWidget(new_button);
+  layout->addLayout(bar);
+
+  model_ = new PatientListModel(this);
+  filter_ = new PatientFilterModel(this);
+  filter_->setSourceModel(model_);
+  table_ = new QTableView;
+  table_->setObjectName(QStringLiteral("patient_table"));
+  table_->setAccessibleName(tr("Patients"));
+  table_->setModel(filter_);
+  table_->setSortingEnabled(true);
+  table_->sortByColumn(PatientListModel::kPseudonym, Qt::AscendingOrder);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->hide();
+  // Fixed row heights and section sizes: no per-row measurement with 10,000 patients.
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setColumnWidth(PatientListModel::kPseudonym, 220);
+  table_->setColumnWidth(PatientListModel::kAffectedSide, 140);
+  table_->setColumnWidth(PatientListModel::kSessions, 100);
+  layout->addWidget(table_, 1);
+  problem_ = new QLabel;
+  problem_->setWordWrap(true);
+  layout->addWidget(problem_);
+
+  connect(search_, &QLineEdit::textChanged, filter_, &PatientFilterModel::set_search);
+  connect(table_, &QTableView::activated, this, &PatientListPage::open_current);
+  connect(open_button, &QPushButton::clicked, this, &PatientListPage::open_current);
+  connect(new_button, &QPushButton::clicked, this, &PatientListPage::new_patient_requested);
+  reload();
+}
+
+void PatientListPage::reload() {
+  auto patients = db::PatientRepository(*context_.database).list(context_.principal);
+  if (!patients) {
+    problem_->setText(qs(patients.error()));
+    model_->set_patients({});
+    return;
+  }
+  problem_->clear();
+  model_->set_patients(std::move(patients.value()));
+}
+
+void PatientListPage::set_search(const QString& text) {
+  search_->setText(text);
+}
+
+void PatientListPage::open_current() {
+  const QModelIndex current = table_->currentIndex();
+  if (!current.isValid())
+    return;
+  emit patient_opened(current.data(PatientListModel::kIdRole).toLongLong());
+}
+
+}  // namespace egoreach::ui

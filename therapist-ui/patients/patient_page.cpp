@@ -1,0 +1,226 @@
+#include "patients/patient_page.h"
+
+#include <algorithm>
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QStandardItemModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "common/display_text.h"
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/program_gain.h"
+#include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/trials.h"
+
+namespace egoreach::ui {
+
+namespace {
+
+constexpr int kLastSessions = 10;
+constexpr int kSessionIdRole = Qt::UserRole + 1;
+
+QLabel* wrapping_label() {
+  auto* label = new QLabel;
+  label->setWordWrap(true);
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+  return label;
+}
+
+QGroupBox* group(const QString& title, QLabel* content) {
+  auto* box = new QGroupBox(title);
+  auto* layout = new QVBoxLayout(box);
+  layout->addWidget(content);
+  return box;
+}
+
+}  // namespace
+
+PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
+    : QWidget(parent), context_(context) {
+  auto* layout = new QVBoxLayout(this);
+  auto* head = new QHBoxLayout;
+  title_ = new QLabel;
+  QFont big = title_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.5);
+  big.setBold(true);
+  title_->setFont(big);
+  head->addWidget(title_, 1);
+  auto* edit = new QPushButton(tr("&Edit…"));
+  auto* program = new QPushButton(tr("P&rogram…"));
+  program->setObjectName(QStringLiteral("open_program"));
+  auto* progress = new QPushButton(tr("Pro&gress"));
+  progress->setObjectName(QStringLiteral("open_progress"));
+  head->addWidget(edit);
+  head->addWidget(program);
+  head->addWidget(progress);
+  layout->addLayout(head);
+  details_ = wrapping_label();
+  layout->addWidget(details_);
+
+  auto* columns = new QHBoxLayout;
+  program_ = wrapping_label();
+  jnd_ = wrapping_label();
+  jnd_->setObjectName(QStringLiteral("jnd"));
+  columns->addWidget(group(tr("Active program"), program_), 1);
+  columns->addWidget(group(tr("Detection threshold (JND)"), jnd_), 1);
+  layout->addLayout(columns);
+
+  auto* gain_box = new QGroupBox(tr("Next session's gain"));
+  auto* gain_layout = new QVBoxLayout(gain_box);
+  gain_ = wrapping_label();
+  gain_->setObjectName(QStringLiteral("next_gain"));
+  QFont bold = gain_->font();
+  bold.setBold(true);
+  gain_->setFont(bold);
+  gain_reason_ = wrapping_label();
+  gain_layout->addWidget(gain_);
+  gain_layout->addWidget(gain_reason_);
+  layout->addWidget(gain_box);
+
+  layout->addWidget(new QLabel(tr("Last sessions")));
+  sessions_ = new QStandardItemModel(this);
+  sessions_view_ = new QTableView;
+  sessions_view_->setObjectName(QStringLiteral("last_sessions"));
+  sessions_view_->setAccessibleName(tr("Last sessions"));
+  sessions_view_->setModel(sessions_);
+  sessions_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  sessions_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  sessions_view_->verticalHeader()->hide();
+  sessions_view_->horizontalHeader()->setStretchLastSection(true);
+  layout->addWidget(sessions_view_, 1);
+  problem_ = wrapping_label();
+  layout->addWidget(problem_);
+
+  connect(edit, &QPushButton::clicked, this, [this] { emit edit_requested(patient_id_); });
+  connect(program, &QPushButton::clicked, this, [this] { emit program_requested(patient_id_); });
+  connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
+  connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
+    emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());
+  });
+}
+
+QString PatientPage::next_gain_text() const {
+  return gain_->text();
+}
+
+QString PatientPage::jnd_text() const {
+  return jnd_->text();
+}
+
+void PatientPage::show_patient(std::int64_t patient_id) {
+  patient_id_ = patient_id;
+  const db::Database& database = *context_.database;
+  const db::Principal& who = context_.principal;
+  problem_->clear();
+  auto patient = db::PatientRepository(database).get(who, patient_id);
+  if (!patient) {
+    title_->clear();
+    problem_->setText(qs(patient.error()));
+    return;
+  }
+  const db::PatientData& p = patient.value().data;
+  title_->setText(qs(p.pseudonym));
+  QStringList facts;
+  if (p.birth_year)
+    facts << tr("born %1").arg(*p.birth_year);
+  facts << sex_text(p.sex) << handedness_text(p.handedness)
+        << tr("affected side: %1").arg(side_text(p.affected_side));
+  if (p.height_m)
+    facts << tr("height %1 m").arg(QLocale().toString(*p.height_m, 'f', 2));
+  details_->setText(facts.join(QStringLiteral(" · ")));
+
+  auto program = db::ProgramRepository(database).active_for_patient(who, patient_id);
+  std::optional<db::ProgramData> active;
+  if (program && program.value()) {
+    active = program.value()->data;
+    QStringList games;
+    for (const std::string& g : active->games)
+      games << qs(g);
+    program_->setText(tr("%1\nGames: %2\n%3 sessions a week, %4 trials each\nPolicy: %5\n"
+                         "Safety limits: %6 to %7")
+                          .arg(qs(active->name), games.join(QStringLiteral(", ")))
+                          .arg(active->sessions_per_week)
+                          .arg(active->trials_per_session)
+                          .arg(policy_text(active->gain_policy), gain_text(active->min_gain_db),
+                               gain_text(active->max_gain_db)));
+  } else {
+    program_->setText(tr("No program prescribed."));
+  }
+
+  auto calibration = db::CalibrationRepository(database).latest(who, patient_id);
+  if (calibration && calibration.value() && calibration.value()->data.jnd_db) {
+    const db::CalibrationData& c = calibration.value()->data;
+    QString amplification = gain_text(*c.jnd_db);
+    if (c.jnd_censoring == calibration::Censoring::below)
+      amplification = tr("below %1 (noticed at every level presented)").arg(amplification);
+    else if (c.jnd_censoring == calibration::Censoring::above)
+      amplification = tr("above %1 (unnoticed at every level presented)").arg(amplification);
+    jnd_->setText(tr("Amplification: %1\nHindrance: not measured\nCalibrated %2")
+                      .arg(amplification, date_text(calibration.value()->created_at_ms)));
+  } else {
+    jnd_->setText(tr("Not calibrated yet."));
+  }
+
+  const db::ProgramData plan = active.value_or(db::ProgramData{});
+  auto inputs = db::load_gain_inputs(database, who, patient_id);
+  if (!inputs) {
+    gain_->setText(tr("Unknown"));
+    gain_reason_->setText(qs(inputs.error()));
+  } else {
+    auto decision = calibration::decide_session_gain(
+        db::program_gain_policy(plan), db::program_safety_limits(plan), inputs.value());
+    if (decision) {
+      gain_->setText(gain_text(decision.value().gain_db));
+      gain_reason_->setText(qs(decision.value().reason));
+    } else {
+      gain_->setText(tr("No gain can be chosen yet"));
+      gain_reason_->setText(qs(decision.error()));
+    }
+  }
+
+  sessions_->clear();
+  sessions_->setHorizontalHeaderLabels(
+      {tr("Started"), tr("Game"), tr("Status"), tr("Trials"), tr("Success"), tr("Mean gain")});
+  auto sessions = db::SessionRepository(database).list_for_patient(who, patient_id);
+  auto progress = db::TrialRepository(database).progress(who, patient_id);
+  if (!sessions || !progress) {
+    problem_->setText(qs(!sessions ? sessions.error() : progress.error()));
+    return;
+  }
+  std::vector<db::Session> last = sessions.value();
+  std::sort(last.begin(), last.end(), [](const db::Session& a, const db::Session& b) {
+    return a.started_at_ms > b.started_at_ms;
+  });
+  if (last.size() > kLastSessions)
+    last.resize(kLastSessions);
+  for (const db::Session& s : last) {
+    const auto found =
+        std::find_if(progress.value().begin(), progress.value().end(),
+                     [&](const db::SessionProgress& sp) { return sp.session_id == s.id; });
+    QList<QStandardItem*> row{
+        new QStandardItem(date_text(s.started_at_ms)), new QStandardItem(qs(s.game)),
+        new QStandardItem(status_text(std::string(db::session_status_name(s.status))))};
+    if (found != progress.value().end()) {
+      row << new QStandardItem(QString::number(found->trial_count))
+          << new QStandardItem(QLocale().toString(100.0 * found->success_rate, 'f', 0) +
+                               QStringLiteral(" %"))
+          << new QStandardItem(found->mean_gain_db ? gain_text(*found->mean_gain_db)
+                                                   : QStringLiteral("–"));
+    } else {
+      row << new QStandardItem(QStringLiteral("0")) << new QStandardItem(QStringLiteral("–"))
+          << new QStandardItem(QStringLiteral("–"));
+    }
+    row.front()->setData(QVariant::fromValue<qlonglong>(s.id), kSessionIdRole);
+    sessions_->appendRow(row);
+  }
+}
+
+}  // namespace egoreach::ui

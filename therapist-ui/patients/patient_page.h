@@ -1,0 +1,49 @@
+#pragma once
+// A patient's overview: who they are, the active program, the current detection
+// threshold (JND) of each sign, the next session's gain with the policy's reasons, and the
+// last sessions (one activation opens a session's page).
+
+#include <cstdint>
+
+#include <QWidget>
+
+#include "common/dashboard_context.h"
+
+class QLabel;
+class QStandardItemModel;
+class QTableView;
+
+namespace egoreach::ui {
+
+class PatientPage : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PatientPage(const DashboardContext& context, QWidget* parent = nullptr);
+
+  void show_patient(std::int64_t patient_id);
+  std::int64_t patient_id() const { return patient_id_; }
+  QString next_gain_text() const;
+  QString jnd_text() const;
+
+ signals:
+  void edit_requested(std::int64_t patient_id);
+  void program_requested(std::int64_t patient_id);
+  void progress_requested(std::int64_t patient_id);
+  void session_opened(std::int64_t session_id);
+
+ private:
+  const DashboardContext& context_;
+  std::int64_t patient_id_ = 0;
+  QLabel* title_ = nullptr;
+  QLabel* details_ = nullptr;
+  QLabel* program_ = nullptr;
+  QLabel* jnd_ = nullptr;
+  QLabel* gain_ = nullptr;
+  QLabel* gain_reason_ = nullptr;
+  QLabel* problem_ = nullptr;
+  QStandardItemModel* sessions_ = nullptr;
+  QTableView* sessions_view_ = nullptr;
+};
+
+}  // namespace egoreach::ui
