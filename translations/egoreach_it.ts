@@ -772,19 +772,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>A pseudonym has at most %1 characters.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Enter a year between %1 and %2.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Enter the standing height in metres, between %1 and %2.</source>
+        <source>Another patient already has this pseudonym.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Another patient already has this pseudonym.</source>
+        <source>A pseudonym has at most %1 characters (an accented letter counts as two).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the standing height in metres, more than %1 and less than %2.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -940,6 +940,26 @@ Calibrated %2</source>
     </message>
     <message>
         <source>Mean gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>80 % of the amplification JND (%1) gives %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Performance-based: the first session starts at %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The program&apos;s fixed gain: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -37,6 +37,7 @@ QTableView* read_only_table(const QString& name, QAbstractItemModel* model) {
   auto* table = new QTableView;
   table->setAccessibleName(name);
   table->setModel(model);
+  table->setTabKeyNavigation(false);  // Tab leaves the table; arrows move inside
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->setSelectionBehavior(QAbstractItemView::SelectRows);
   table->setSelectionMode(QAbstractItemView::SingleSelection);

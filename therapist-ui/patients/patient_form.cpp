@@ -19,6 +19,7 @@ namespace {
 constexpr int kMaxPseudonymLength = 64;
 constexpr int kMinBirthYear = 1900;
 constexpr int kMaxBirthYear = 2100;
+// Exclusive bounds, as the database's.
 constexpr double kMinHeight_m = 0.5;
 constexpr double kMaxHeight_m = 2.5;
 
@@ -121,9 +122,10 @@ std::optional<db::PatientData> PatientForm::collect() {
   const QString pseudonym = pseudonym_->text().trimmed();
   if (pseudonym.isEmpty())
     errors_.set(QStringLiteral("pseudonym"), tr("Enter a pseudonym."));
-  else if (pseudonym.size() > kMaxPseudonymLength)
+  else if (pseudonym.toUtf8().size() > kMaxPseudonymLength)  // the database counts bytes
     errors_.set(QStringLiteral("pseudonym"),
-                tr("A pseudonym has at most %1 characters.").arg(kMaxPseudonymLength));
+                tr("A pseudonym has at most %1 characters (an accented letter counts as two).")
+                    .arg(kMaxPseudonymLength));
   d.pseudonym = pseudonym.toStdString();
   if (!full_name_->text().trimmed().isEmpty())
     d.full_name = full_name_->text().trimmed().toStdString();
@@ -141,9 +143,9 @@ std::optional<db::PatientData> PatientForm::collect() {
   d.affected_side = code_of(affected_side_);
   if (const QString height = height_->text().trimmed(); !height.isEmpty()) {
     const std::optional<double> value = parse_number(height);
-    if (!value || !(*value >= kMinHeight_m && *value <= kMaxHeight_m))
+    if (!value || !(*value > kMinHeight_m && *value < kMaxHeight_m))
       errors_.set(QStringLiteral("height"),
-                  tr("Enter the standing height in metres, between %1 and %2.")
+                  tr("Enter the standing height in metres, more than %1 and less than %2.")
                       .arg(QLocale().toString(kMinHeight_m, 'f', 1))
                       .arg(QLocale().toString(kMaxHeight_m, 'f', 1)));
     else

@@ -41,6 +41,7 @@ PatientListPage::PatientListPage(const DashboardContext& context, QWidget* paren
   table_->setObjectName(QStringLiteral("patient_table"));
   table_->setAccessibleName(tr("Patients"));
   table_->setModel(filter_);
+  table_->setTabKeyNavigation(false);  // Tab leaves the table; arrows move inside
   table_->setSortingEnabled(true);
   table_->sortByColumn(PatientListModel::kPseudonym, Qt::AscendingOrder);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);

@@ -34,6 +34,44 @@ QLabel* wrapping_label() {
   return label;
 }
 
+// Why the policy chose the gain, in the therapist's language.
+QString explain(const db::ProgramData& program, const calibration::GainInputs& inputs,
+                const calibration::GainDecision& decision) {
+  QString why;
+  if (program.gain_policy == "below_jnd") {
+    why = PatientPage::tr("80 % of the amplification JND (%1) gives %2.")
+              .arg(gain_text(inputs.amplification_jnd_db.value_or(0.0)),
+                   gain_text(decision.proposed_gain_db));
+  } else if (program.gain_policy == "progressive") {
+    if (inputs.history.empty()) {
+      why = PatientPage::tr("Performance-based: the first session starts at %1.")
+                .arg(gain_text(decision.proposed_gain_db));
+    } else {
+      const calibration::SessionOutcome& last = inputs.history.back();
+      why = PatientPage::tr(
+                "Performance-based: after %1 successes in %2 trials at %3, the "
+                "policy proposes %4.")
+                .arg(last.successes)
+                .arg(last.trials)
+                .arg(gain_text(last.gain_db), gain_text(decision.proposed_gain_db));
+    }
+  } else {
+    why =
+        PatientPage::tr("The program's fixed gain: %1.").arg(gain_text(decision.proposed_gain_db));
+  }
+  if (decision.limited) {
+    const calibration::SafetyLimits limits = db::program_safety_limits(program);
+    why += QLatin1Char(' ') +
+           PatientPage::tr(
+               "The safety limits (%1 to %2, at most %3 of change from the last "
+               "session) bring it to %4.")
+               .arg(gain_text(-limits.max_hindrance_db), gain_text(limits.max_amplification_db),
+                    QLocale().toString(limits.max_change_db, 'f', 1) + QStringLiteral(" dB"),
+                    gain_text(decision.gain_db));
+  }
+  return why;
+}
+
 QGroupBox* group(const QString& title, QLabel* content) {
   auto* box = new QGroupBox(title);
   auto* layout = new QVBoxLayout(box);
@@ -91,6 +129,7 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   sessions_view_->setObjectName(QStringLiteral("last_sessions"));
   sessions_view_->setAccessibleName(tr("Last sessions"));
   sessions_view_->setModel(sessions_);
+  sessions_view_->setTabKeyNavigation(false);
   sessions_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   sessions_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   sessions_view_->verticalHeader()->hide();
@@ -179,7 +218,7 @@ void PatientPage::show_patient(std::int64_t patient_id) {
         db::program_gain_policy(plan), db::program_safety_limits(plan), inputs.value());
     if (decision) {
       gain_->setText(gain_text(decision.value().gain_db));
-      gain_reason_->setText(qs(decision.value().reason));
+      gain_reason_->setText(explain(plan, inputs.value(), decision.value()));
     } else {
       gain_->setText(tr("No gain can be chosen yet"));
       gain_reason_->setText(qs(decision.error()));

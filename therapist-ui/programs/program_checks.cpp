@@ -69,8 +69,11 @@ ProgramCheck check_program(const db::ProgramData& p, const PatientThreshold& thr
     calibration::GainInputs inputs;
     inputs.amplification_jnd_db = jnd;
     inputs.amplification_jnd_censoring = threshold.censoring;
-    auto decision = calibration::decide_session_gain(db::program_gain_policy(p),
-                                                     db::program_safety_limits(p), inputs);
+    // Only the absolute limits: the change limit between sessions is expected to slow the
+    // first sessions down, it does not contradict the policy.
+    calibration::SafetyLimits limits = db::program_safety_limits(p);
+    limits.max_change_db = 2 * kMaxProgramGain_db;
+    auto decision = calibration::decide_session_gain(db::program_gain_policy(p), limits, inputs);
     if (decision && decision.value().limited)
       check.warnings << tr("The safety limits cut the policy's gain: it proposes %1, the "
                            "limits allow at most %2.")

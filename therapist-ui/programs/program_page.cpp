@@ -54,6 +54,7 @@ ProgramPage::ProgramPage(const DashboardContext& context, QStringList games, QWi
   games_view_ = new QListView;
   games_view_->setObjectName(QStringLiteral("program_games"));
   games_view_->setModel(games_);
+  games_view_->setTabKeyNavigation(false);
   games_view_->setMaximumHeight(90);
   sessions_ = new QSpinBox;
   sessions_->setRange(0, 50);

@@ -88,6 +88,7 @@ SessionPage::SessionPage(const DashboardContext& context, QWidget* parent)
   table_->setObjectName(QStringLiteral("session_trials"));
   table_->setAccessibleName(tr("Trials of the session"));
   table_->setModel(model_);
+  table_->setTabKeyNavigation(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);

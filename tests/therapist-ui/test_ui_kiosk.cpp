@@ -1,0 +1,108 @@
+// The patient kiosk: only the prescribed session can be started; no therapist function is
+// reachable, through the window or through the data layer.
+
+#include <QAction>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QtTest>
+
+#include "admin/admin_page.h"
+#include "egoreach/db/accounts.h"
+#include "egoreach/db/audit_log.h"
+#include "egoreach/db/calibrations.h"
+#include "egoreach/db/patient_record.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
+#include "kiosk/kiosk_page.h"
+#include "main_window.h"
+#include "patients/patient_list_page.h"
+#include "patients/patient_page.h"
+#include "programs/program_page.h"
+#include "progress/progress_page.h"
+#include "sessions/session_page.h"
+#include "ui_test_support.h"
+
+using namespace egoreach;
+using namespace egoreach::ui;
+using egoreach::ui::testing::TestClinic;
+
+class TestUiKiosk : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void the_window_has_nothing_but_the_prescribed_session() {
+    TestClinic clinic;
+    db::ProgramData program;
+    program.patient_id = clinic.patient_id;
+    program.name = "home";
+    program.games = {"reaching"};
+    program.trials_per_session = 3;
+    QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+    MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
+    window.show();
+    QCOMPARE(window.current_page(), QStringLiteral("kiosk"));
+    QVERIFY(!window.menuBar()->isVisible());
+    QVERIFY(window.findChildren<PatientListPage*>().isEmpty());
+    QVERIFY(window.findChildren<PatientPage*>().isEmpty());
+    QVERIFY(window.findChildren<ProgramPage*>().isEmpty());
+    QVERIFY(window.findChildren<ProgressPage*>().isEmpty());
+    QVERIFY(window.findChildren<SessionPage*>().isEmpty());
+    QVERIFY(window.findChildren<AdminPage*>().isEmpty());
+    for (const char* page :
+         {"patients", "patient", "program", "progress", "session", "questionnaires", "admin"})
+      QVERIFY2(!window.show_page(QString::fromLatin1(page)), page);
+    QCOMPARE(window.current_page(), QStringLiteral("kiosk"));
+    // No menu action and no shortcut lead anywhere else.
+    QVERIFY(window.findChildren<QMenu*>().isEmpty());
+    for (QAction* action : window.findChildren<QAction*>())
+      QVERIFY2(action->shortcut().isEmpty(), qPrintable(action->text()));
+    // The only buttons start the prescribed games.
+    QStringList buttons;
+    for (QPushButton* b : window.kiosk_page()->findChildren<QPushButton*>())
+      buttons << b->text();
+    QCOMPARE(buttons, QStringList{KioskPage::tr("Start: %1").arg(QStringLiteral("reaching"))});
+    QCOMPARE(window.kiosk_page()->prescribed_games(), QStringList{QStringLiteral("reaching")});
+    QVERIFY(!window.kiosk_page()->start(QStringLiteral("calibration")));  // not prescribed
+  }
+
+  void without_a_program_the_kiosk_can_start_nothing() {
+    TestClinic clinic;
+    MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
+    QVERIFY(window.kiosk_page()->prescribed_games().isEmpty());
+    QVERIFY(window.kiosk_page()->findChildren<QPushButton*>().isEmpty());
+    QVERIFY(!window.kiosk_page()->start(QStringLiteral("reaching")));
+  }
+
+  void the_data_layer_refuses_the_kiosk_every_therapist_function() {
+    TestClinic clinic;
+    const db::Database& d = clinic.database();
+    const db::Principal& k = clinic.kiosk;
+    db::PatientData other;
+    other.pseudonym = "OTHER";
+    auto other_id = db::PatientRepository(d).create(clinic.therapist, other);
+    QVERIFY(other_id);
+    QVERIFY(!db::PatientRepository(d).list(k));
+    QVERIFY(!db::PatientRepository(d).create(k, other));
+    QVERIFY(!db::PatientRepository(d).get(k, other_id.value()));
+    QVERIFY(!db::PatientRepository(d).update(k, clinic.patient_id, other));
+    db::ProgramData program;
+    program.patient_id = clinic.patient_id;
+    program.name = "self-prescribed";
+    program.games = {"reaching"};
+    QVERIFY(!db::ProgramRepository(d).create(k, program));
+    db::CalibrationData cal{clinic.patient_id,           0.4, 0.6, 0.6, 1.6, 9.0, "",
+                            calibration::Censoring::none};
+    QVERIFY(!db::CalibrationRepository(d).create(k, cal));
+    QVERIFY(!db::AuditLog(d).list(k));
+    QVERIFY(!db::AccountRepository(d, TestClinic::cost()).list(k));
+    QVERIFY(!db::load_patient_record(d, k, clinic.patient_id));
+    // Its own patient it may read.
+    QVERIFY(db::PatientRepository(d).get(k, clinic.patient_id));
+  }
+};
+
+QTEST_MAIN(TestUiKiosk)
+#include "test_ui_kiosk.moc"

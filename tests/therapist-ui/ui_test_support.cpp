@@ -1,0 +1,105 @@
+#include "ui_test_support.h"
+
+#include <QAbstractButton>
+#include <QAbstractItemView>
+#include <QGroupBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QTabWidget>
+#include <QtTest>
+
+#include "egoreach/db/accounts.h"
+#include "egoreach/db/patients.h"
+
+namespace egoreach::ui::testing {
+
+namespace {
+
+db::Principal sign_in(db::AccountRepository& accounts, const char* user, const char* password) {
+  auto who = accounts.authenticate(user, password);
+  if (!who)
+    qFatal("sign in %s: %s", user, who.error().c_str());
+  return who.value();
+}
+
+}  // namespace
+
+TestClinic::TestClinic() {
+  auto opened = db::Database::open(
+      db::DatabaseLocation::sqlite((dir_.path() + QStringLiteral("/clinic.sqlite")).toStdString()));
+  if (!opened)
+    qFatal("open: %s", opened.error().c_str());
+  database_.emplace(std::move(opened.value()));
+  const db::Principal op = db::Principal::local_operator();
+  db::AccountRepository accounts(*database_, cost());
+  db::PatientData p;
+  p.pseudonym = "PT-0001";
+  p.handedness = "right";
+  p.affected_side = "left";
+  p.height_m = 1.70;
+  auto patient = db::PatientRepository(*database_).create(op, p);
+  if (!patient)
+    qFatal("patient: %s", patient.error().c_str());
+  patient_id = patient.value();
+  for (const auto& account :
+       {db::NewAccount{"admin", "Ada Admin", db::Role::kAdministrator, kAdminPassword, {}},
+        db::NewAccount{"thera", "Theo Therapist", db::Role::kTherapist, kTherapistPassword, {}},
+        db::NewAccount{"kiosk1", "Kiosk of PT-0001", db::Role::kPatientKiosk, kKioskPassword,
+                       patient_id}}) {
+    if (auto id = accounts.create(op, account); !id)
+      qFatal("account: %s", id.error().c_str());
+  }
+  admin = sign_in(accounts, "admin", kAdminPassword);
+  therapist = sign_in(accounts, "thera", kTherapistPassword);
+  kiosk = sign_in(accounts, "kiosk1", kKioskPassword);
+}
+
+QString TestClinic::path() const {
+  return dir_.path() + QStringLiteral("/clinic.sqlite");
+}
+
+DashboardContext TestClinic::context(const db::Principal& who) const {
+  return {&*database_, who, play_executable()};
+}
+
+QString play_executable() {
+  return QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play");
+}
+
+QStringList visible_texts(QWidget* root) {
+  QStringList texts;
+  if (!root->isVisible())
+    return texts;
+  texts << root->windowTitle();
+  for (QWidget* w : root->findChildren<QWidget*>()) {
+    if (!w->isVisibleTo(root) || !w->isVisible())
+      continue;
+    if (auto* label = qobject_cast<QLabel*>(w))
+      texts << label->text();
+    else if (auto* button = qobject_cast<QAbstractButton*>(w))
+      texts << button->text();
+    else if (auto* edit = qobject_cast<QLineEdit*>(w))
+      texts << edit->text() << edit->placeholderText();
+    else if (auto* group = qobject_cast<QGroupBox*>(w))
+      texts << group->title();
+    else if (auto* tabs = qobject_cast<QTabWidget*>(w)) {
+      for (int i = 0; i < tabs->count(); ++i)
+        texts << tabs->tabText(i);
+    } else if (auto* view = qobject_cast<QAbstractItemView*>(w)) {
+      const QAbstractItemModel* model = view->model();
+      if (!model)
+        continue;
+      for (int c = 0; c < model->columnCount(); ++c)
+        texts << model->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString();
+      for (int r = 0; r < std::min(model->rowCount(), 50); ++r) {
+        for (int c = 0; c < model->columnCount(); ++c)
+          texts << model->index(r, c).data().toString();
+      }
+    }
+  }
+  texts.removeAll(QString());
+  return texts;
+}
+
+}  // namespace egoreach::ui::testing

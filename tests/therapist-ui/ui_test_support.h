@@ -1,0 +1,51 @@
+#pragma once
+// Shared fixture of the dashboard tests: a clinic in a temporary SQLite file with an
+// administrator, a therapist, one patient and that patient's kiosk account (passwords
+// hashed at the lowest Argon2id cost, for speed), and the widget-tree helpers.
+
+#include <cstdint>
+#include <optional>
+
+#include <QStringList>
+#include <QTemporaryDir>
+#include <QWidget>
+
+#include "common/dashboard_context.h"
+#include "egoreach/db/database.h"
+#include "egoreach/db/password_hasher.h"
+#include "egoreach/db/principal.h"
+
+namespace egoreach::ui::testing {
+
+inline constexpr const char* kAdminPassword = "admin-pass-1";
+inline constexpr const char* kTherapistPassword = "therapist-pass-1";
+inline constexpr const char* kKioskPassword = "kiosk-pass-1";
+
+class TestClinic {
+ public:
+  TestClinic();
+  bool ok() const { return database_.has_value(); }
+  const db::Database& database() const { return *database_; }
+  QString path() const;
+  DashboardContext context(const db::Principal& who) const;
+
+  db::Principal admin;
+  db::Principal therapist;
+  db::Principal kiosk;
+  std::int64_t patient_id = 0;
+
+  static db::PasswordCost cost() { return db::PasswordCost::minimal(); }
+
+ private:
+  QTemporaryDir dir_;
+  std::optional<db::Database> database_;
+};
+
+// Every text a person can read in the visible part of `root`: labels, buttons, line edits,
+// window titles, tab and group titles, table headers and cells.
+QStringList visible_texts(QWidget* root);
+
+// egoreach-play of this build.
+QString play_executable();
+
+}  // namespace egoreach::ui::testing
