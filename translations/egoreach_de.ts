@@ -5,880 +5,881 @@
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dB (×%2)</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>links</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>rechts</translation>
     </message>
     <message>
         <source>both</source>
-        <translation type="unfinished"></translation>
+        <translation>beide</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>keine</translation>
     </message>
     <message>
         <source>left-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>Linkshänder</translation>
     </message>
     <message>
         <source>right-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechtshänder</translation>
     </message>
     <message>
         <source>ambidextrous</source>
-        <translation type="unfinished"></translation>
+        <translation>beidhändig</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt</translation>
     </message>
     <message>
         <source>female</source>
-        <translation type="unfinished"></translation>
+        <translation>weiblich</translation>
     </message>
     <message>
         <source>male</source>
-        <translation type="unfinished"></translation>
+        <translation>männlich</translation>
     </message>
     <message>
         <source>other</source>
-        <translation type="unfinished"></translation>
+        <translation>divers</translation>
     </message>
     <message>
         <source>80 % of the JND (unnoticed help)</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % der JND (unbemerkte Hilfe)</translation>
     </message>
     <message>
         <source>performance-based</source>
-        <translation type="unfinished"></translation>
+        <translation>leistungsabhängig</translation>
     </message>
     <message>
         <source>fixed gain</source>
-        <translation type="unfinished"></translation>
+        <translation>feste Verstärkung</translation>
     </message>
     <message>
         <source>administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>Administrator</translation>
     </message>
     <message>
         <source>therapist</source>
-        <translation type="unfinished"></translation>
+        <translation>Therapeut</translation>
     </message>
     <message>
         <source>patient kiosk</source>
-        <translation type="unfinished"></translation>
+        <translation>Patientenkiosk</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>läuft</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>abgeschlossen</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>angehalten</translation>
     </message>
     <message>
         <source>interrupted</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen</translation>
     </message>
     <message>
         <source>Give the program a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie dem Programm einen Namen.</translation>
     </message>
     <message>
         <source>Choose at least one game.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie mindestens ein Spiel.</translation>
     </message>
     <message>
         <source>Between 1 and 21 sessions a week.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischen 1 und 21 Sitzungen pro Woche.</translation>
     </message>
     <message>
         <source>Between 1 and 1000 trials a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischen 1 und 1000 Versuchen pro Sitzung.</translation>
     </message>
     <message>
         <source>Choose a gain policy.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie eine Verstärkungsregel.</translation>
     </message>
     <message>
         <source>Between -20 and +20 dB.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischen -20 und +20 dB.</translation>
     </message>
     <message>
         <source>The lowest gain is a hindrance limit: 0 dB or below.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die niedrigste Verstärkung ist eine Hemmungsgrenze: 0 dB oder weniger.</translation>
     </message>
     <message>
         <source>The highest gain is an amplification limit: 0 dB or above.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die höchste Verstärkung ist eine Verstärkungsgrenze: 0 dB oder mehr.</translation>
     </message>
     <message>
         <source>The gain must lie within the safety limits (%1 to %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkung muss innerhalb der Sicherheitsgrenzen liegen (%1 bis %2).</translation>
     </message>
     <message>
         <source>This policy needs the patient&apos;s JND: calibrate the patient first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Regel braucht die JND des Patienten: Kalibrieren Sie zuerst.</translation>
     </message>
     <message>
         <source>The gain %1 is above the patient&apos;s JND (%2): the patient will probably notice the distortion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verstärkung %1 liegt über der JND des Patienten (%2): Der Patient wird die Verzerrung wahrscheinlich bemerken.</translation>
     </message>
     <message>
         <source>The highest gain allowed (%1) is above the patient&apos;s JND (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die höchste erlaubte Verstärkung (%1) liegt über der JND des Patienten (%2).</translation>
     </message>
     <message>
         <source>The safety limits cut the policy&apos;s gain: it proposes %1, the limits allow at most %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sicherheitsgrenzen kürzen die Verstärkung der Regel: Sie schlägt %1 vor, die Grenzen erlauben höchstens %2.</translation>
     </message>
     <message>
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sicherheitsgrenzen lassen nur eine Verstärkung zu: Eine leistungsabhängige Regel kann sie nicht anpassen.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
     <message>
         <source>Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>Verwaltung</translation>
     </message>
     <message>
         <source>&amp;Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Konten</translation>
     </message>
     <message>
         <source>Audit &amp;log</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Prüfprotokoll</translation>
     </message>
     <message>
         <source>&amp;Database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datenbank</translation>
     </message>
     <message>
         <source>Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>Konten</translation>
     </message>
     <message>
         <source>&amp;Unlock the selected account</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewähltes Konto &amp;entsperren</translation>
     </message>
     <message>
         <source>New account</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Konto</translation>
     </message>
     <message>
         <source>User &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzer&amp;name:</translation>
     </message>
     <message>
         <source>&amp;Full name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vollständiger Name:</translation>
     </message>
     <message>
         <source>&amp;Role:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rolle:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Passwort:</translation>
     </message>
     <message>
         <source>Kiosk&apos;s &amp;patient:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patient des Kiosks:</translation>
     </message>
     <message>
         <source>&amp;Create the account</source>
-        <translation type="unfinished"></translation>
+        <translation>Konto &amp;anlegen</translation>
     </message>
     <message>
         <source>%1 is unlocked.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist entsperrt.</translation>
     </message>
     <message>
         <source>Filter by user</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach Benutzer filtern</translation>
     </message>
     <message>
         <source>Filter by patient number</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach Patientennummer filtern</translation>
     </message>
     <message>
         <source>Only between these &amp;dates</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur zwischen diesen &amp;Daten</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>Von</translation>
     </message>
     <message>
         <source>To (inclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bis (einschließlich)</translation>
     </message>
     <message>
         <source>&amp;User:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Benutzer:</translation>
     </message>
     <message>
         <source>&amp;Patient number:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patientennummer:</translation>
     </message>
     <message>
         <source>From / to:</source>
-        <translation type="unfinished"></translation>
+        <translation>Von / bis:</translation>
     </message>
     <message>
         <source>Audit log</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfprotokoll</translation>
     </message>
     <message>
         <source>&amp;Back up…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sichern…</translation>
     </message>
     <message>
         <source>&amp;Restore…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederherstellen…</translation>
     </message>
     <message>
         <source>&amp;Check the database</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank &amp;prüfen</translation>
     </message>
     <message>
         <source>Database location (used at the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Speicherort der Datenbank (beim nächsten Start verwendet)</translation>
     </message>
     <message>
         <source>SQLite file on this computer</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite-Datei auf diesem Computer</translation>
     </message>
     <message>
         <source>PostgreSQL server (several workstations)</source>
-        <translation type="unfinished"></translation>
+        <translation>PostgreSQL-Server (mehrere Arbeitsplätze)</translation>
     </message>
     <message>
         <source>&amp;Kind:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Art:</translation>
     </message>
     <message>
         <source>SQLite &amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite-&amp;Datei:</translation>
     </message>
     <message>
         <source>PostgreSQL &amp;connection:</source>
-        <translation type="unfinished"></translation>
+        <translation>PostgreSQL-&amp;Verbindung:</translation>
     </message>
     <message>
         <source>&amp;Save the location</source>
-        <translation type="unfinished"></translation>
+        <translation>Speicherort &amp;speichern</translation>
     </message>
     <message>
         <source>Back up the database to</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank sichern nach</translation>
     </message>
     <message>
         <source>SQLite (*.sqlite)</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite (*.sqlite)</translation>
     </message>
     <message>
         <source>Backed up to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gesichert nach %1.</translation>
     </message>
     <message>
         <source>Restore the database from</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank wiederherstellen aus</translation>
     </message>
     <message>
         <source>Restore</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederherstellen</translation>
     </message>
     <message>
         <source>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Inhalt der Datenbank wird durch die Sicherung %1 ersetzt. Alle müssen sich neu anmelden. Fortfahren?</translation>
     </message>
     <message>
         <source>Restored from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederhergestellt aus %1.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzername</translation>
     </message>
     <message>
         <source>Full name</source>
-        <translation type="unfinished"></translation>
+        <translation>Vollständiger Name</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished"></translation>
+        <translation>Rolle</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand</translation>
     </message>
     <message>
         <source>inactive</source>
-        <translation type="unfinished"></translation>
+        <translation>inaktiv</translation>
     </message>
     <message>
         <source>locked</source>
-        <translation type="unfinished"></translation>
+        <translation>gesperrt</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>aktiv</translation>
     </message>
     <message>
         <source>(none: staff account)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keiner: Personalkonto)</translation>
     </message>
     <message>
         <source>Database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank: %1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie einen Benutzernamen ein.</translation>
     </message>
     <message>
         <source>Enter the person&apos;s name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie den Namen der Person ein.</translation>
     </message>
     <message>
         <source>Choose a role.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie eine Rolle.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Passwort braucht mindestens %1 Zeichen.</translation>
     </message>
     <message>
         <source>A kiosk account belongs to one patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Kioskkonto gehört zu einem Patienten.</translation>
     </message>
     <message>
         <source>Only a kiosk account belongs to a patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur ein Kioskkonto gehört zu einem Patienten.</translation>
     </message>
     <message>
         <source>This user name is already taken.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieser Benutzername ist bereits vergeben.</translation>
     </message>
     <message>
         <source>Account %1 created.</source>
-        <translation type="unfinished"></translation>
+        <translation>Konto %1 angelegt.</translation>
     </message>
     <message>
         <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gespeichert: Das Dashboard öffnet diese Datenbank beim nächsten Start.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank wird gesichert…</translation>
     </message>
     <message>
         <source>Restoring the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank wird wiederhergestellt…</translation>
     </message>
     <message>
         <source>Checking the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenbank wird geprüft…</translation>
     </message>
     <message>
         <source>The database is intact (schema version %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Datenbank ist intakt (Schemaversion %1).</translation>
     </message>
     <message>
         <source>The database has problems:</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Datenbank hat Probleme:</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Wann</translation>
     </message>
     <message>
         <source>Who</source>
-        <translation type="unfinished"></translation>
+        <translation>Wer</translation>
     </message>
     <message>
         <source>Action</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktion</translation>
     </message>
     <message>
         <source>Table</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabelle</translation>
     </message>
     <message>
         <source>Row</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeile</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>Details</source>
-        <translation type="unfinished"></translation>
+        <translation>Details</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
-        <translation type="unfinished"></translation>
+        <translation>Willkommen bei EgoReach</translation>
     </message>
     <message>
         <source>There is no clinical database yet. It will be created at:</source>
-        <translation type="unfinished"></translation>
+        <translation>Es gibt noch keine klinische Datenbank. Sie wird hier angelegt:</translation>
     </message>
     <message>
         <source>A new clinic with its first administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine neue Klinik mit ihrem ersten Administrator</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Benutzername:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Passwort:</translation>
     </message>
     <message>
         <source>&amp;Repeat the password:</source>
-        <translation type="unfinished"></translation>
+        <translation>Passwort &amp;wiederholen:</translation>
     </message>
     <message>
         <source>&amp;Create the clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Klinik &amp;anlegen</translation>
     </message>
     <message>
         <source>Or try the product first</source>
-        <translation type="unfinished"></translation>
+        <translation>Oder probieren Sie das Produkt zuerst aus</translation>
     </message>
     <message>
         <source>The demonstration clinic has patients with simulated sessions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Demonstrationsklinik hat Patienten mit simulierten Sitzungen.</translation>
     </message>
     <message>
         <source>Open the &amp;demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Demonstrationsklinik öffnen</translation>
     </message>
     <message>
         <source>Demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Demonstrationsklinik</translation>
     </message>
     <message>
         <source>Sign in with one of these accounts:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Melden Sie sich mit einem dieser Konten an:
+%1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie einen Benutzernamen ein.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Passwort braucht mindestens %1 Zeichen.</translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die beiden Passwörter unterscheiden sich.</translation>
     </message>
     <message>
         <source>Building the demonstration clinic…</source>
-        <translation type="unfinished"></translation>
+        <translation>Demonstrationsklinik wird aufgebaut…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::GameProcess</name>
     <message>
         <source>The game could not be started (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Spiel konnte nicht gestartet werden (%1).</translation>
     </message>
     <message>
         <source>The game stopped unexpectedly (crashed or was killed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Spiel wurde unerwartet beendet (abgestürzt oder abgebrochen).</translation>
     </message>
     <message>
         <source>The game ended with an error (exit status %1): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Spiel endete mit einem Fehler (Exit-Status %1): %2</translation>
     </message>
     <message>
         <source>no message</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Meldung</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
-        <translation type="unfinished"></translation>
+        <translation>Hallo! Die Übungen von heute</translation>
     </message>
     <message>
         <source>Nothing is prescribed for today. Please ask your therapist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für heute ist nichts verordnet. Bitte fragen Sie Ihren Therapeuten.</translation>
     </message>
     <message>
         <source>Start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Starten: %1</translation>
     </message>
     <message>
         <source>Well done, the session is over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gut gemacht, die Sitzung ist vorbei.</translation>
     </message>
     <message>
         <source>The session is running…</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung läuft…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LockPage</name>
     <message>
         <source>The screen is locked</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bildschirm ist gesperrt</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Passwort</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Passwort:</translation>
     </message>
     <message>
         <source>&amp;Unlock</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Entsperren</translation>
     </message>
     <message>
         <source>S&amp;witch user</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzer &amp;wechseln</translation>
     </message>
     <message>
         <source>Signed in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Angemeldet: %1</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LoginDialog</name>
     <message>
         <source>This account is locked after too many wrong passwords. Try again later or ask an administrator to unlock it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieses Konto ist nach zu vielen falschen Passwörtern gesperrt. Versuchen Sie es später erneut oder bitten Sie einen Administrator, es zu entsperren.</translation>
     </message>
     <message>
         <source>Wrong user name or password.</source>
-        <translation type="unfinished"></translation>
+        <translation>Falscher Benutzername oder falsches Passwort.</translation>
     </message>
     <message>
         <source>EgoReach — sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach — Anmeldung</translation>
     </message>
     <message>
         <source>Sign in with your EgoReach account.</source>
-        <translation type="unfinished"></translation>
+        <translation>Melden Sie sich mit Ihrem EgoReach-Konto an.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzername</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Passwort</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Benutzername:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Passwort:</translation>
     </message>
     <message>
         <source>&amp;Sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Anmelden</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::MainWindow</name>
     <message>
         <source>EgoReach dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach-Dashboard</translation>
     </message>
     <message>
         <source>Signed in as %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Angemeldet als %1 (%2)</translation>
     </message>
     <message>
         <source>&amp;Dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dashboard</translation>
     </message>
     <message>
         <source>&amp;Lock the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirm &amp;sperren</translation>
     </message>
     <message>
         <source>&amp;Sign out</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Abmelden</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patienten</translation>
     </message>
     <message>
         <source>Patient &amp;list</source>
-        <translation type="unfinished"></translation>
+        <translation>Patienten&amp;liste</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neuer Patient…</translation>
     </message>
     <message>
         <source>&amp;Overview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Übersicht</translation>
     </message>
     <message>
         <source>P&amp;rogram</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramm</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verlauf</translation>
     </message>
     <message>
         <source>&amp;Questionnaires and scales</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fragebögen und Skalen</translation>
     </message>
     <message>
         <source>&amp;Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verwaltung</translation>
     </message>
     <message>
         <source>&amp;Accounts, audit log and database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Konten, Prüfprotokoll und Datenbank</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Einstellungen</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sprache</translation>
     </message>
     <message>
         <source>The system&apos;s language</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sprache des Systems</translation>
     </message>
     <message>
         <source>&amp;Idle time before locking…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Leerlaufzeit bis zur Sperre…</translation>
     </message>
     <message>
         <source>Screen lock</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirmsperre</translation>
     </message>
     <message>
         <source>Lock the screen after this many idle minutes (0: never):</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirm nach so vielen Minuten ohne Eingabe sperren (0: nie):</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
     <message>
         <source>Edit patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient bearbeiten</translation>
     </message>
     <message>
         <source>New patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuer Patient</translation>
     </message>
     <message>
         <source>optional; identifying, shown only when asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>optional; identifizierend, nur auf Anfrage angezeigt</translation>
     </message>
     <message>
         <source>optional, e.g. 1956</source>
-        <translation type="unfinished"></translation>
+        <translation>optional, z. B. 1956</translation>
     </message>
     <message>
         <source>optional, metres, e.g. 1.72</source>
-        <translation type="unfinished"></translation>
+        <translation>optional, in Metern, z. B. 1,72</translation>
     </message>
     <message>
         <source>&amp;Pseudonym:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pseudonym:</translation>
     </message>
     <message>
         <source>Full &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vollständiger &amp;Name:</translation>
     </message>
     <message>
         <source>&amp;Year of birth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Geburtsjahr:</translation>
     </message>
     <message>
         <source>Se&amp;x:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ge&amp;schlecht:</translation>
     </message>
     <message>
         <source>&amp;Handedness:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Händigkeit:</translation>
     </message>
     <message>
         <source>&amp;Affected side:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Betroffene Seite:</translation>
     </message>
     <message>
         <source>H&amp;eight (m):</source>
-        <translation type="unfinished"></translation>
+        <translation>Kör&amp;pergröße (m):</translation>
     </message>
     <message>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;otizen:</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Speichern</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Enter a pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie ein Pseudonym ein.</translation>
     </message>
     <message>
         <source>Enter a year between %1 and %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie ein Jahr zwischen %1 und %2 ein.</translation>
     </message>
     <message>
         <source>Another patient already has this pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein anderer Patient hat bereits dieses Pseudonym.</translation>
     </message>
     <message>
         <source>A pseudonym has at most %1 characters (an accented letter counts as two).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Pseudonym hat höchstens %1 Zeichen (ein Umlaut zählt doppelt).</translation>
     </message>
     <message>
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie die Körpergröße im Stehen in Metern an, mehr als %1 und weniger als %2.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>nie</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonym</translation>
     </message>
     <message>
         <source>Affected side</source>
-        <translation type="unfinished"></translation>
+        <translation>Betroffene Seite</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungen</translation>
     </message>
     <message>
         <source>Last session</source>
-        <translation type="unfinished"></translation>
+        <translation>Letzte Sitzung</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListPage</name>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Suchen:</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonym</translation>
     </message>
     <message>
         <source>Search patients by pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Patienten nach Pseudonym suchen</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neuer Patient…</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Öffnen</translation>
     </message>
     <message>
         <source>Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>Patienten</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientPage</name>
     <message>
         <source>&amp;Edit…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bearbeiten…</translation>
     </message>
     <message>
         <source>P&amp;rogram…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramm…</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verlauf</translation>
     </message>
     <message>
         <source>Active program</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktives Programm</translation>
     </message>
     <message>
         <source>Detection threshold (JND)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wahrnehmungsschwelle (JND)</translation>
     </message>
     <message>
         <source>Next session&apos;s gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung der nächsten Sitzung</translation>
     </message>
     <message>
         <source>Last sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Letzte Sitzungen</translation>
     </message>
     <message>
         <source>born %1</source>
-        <translation type="unfinished"></translation>
+        <translation>geboren %1</translation>
     </message>
     <message>
         <source>affected side: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>betroffene Seite: %1</translation>
     </message>
     <message>
         <source>height %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe %1 m</translation>
     </message>
     <message>
         <source>%1
@@ -886,284 +887,290 @@ Games: %2
 %3 sessions a week, %4 trials each
 Policy: %5
 Safety limits: %6 to %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+Spiele: %2
+%3 Sitzungen pro Woche, je %4 Versuche
+Regel: %5
+Sicherheitsgrenzen: %6 bis %7</translation>
     </message>
     <message>
         <source>No program prescribed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Programm verordnet.</translation>
     </message>
     <message>
         <source>below %1 (noticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>unter %1 (auf jeder gezeigten Stufe bemerkt)</translation>
     </message>
     <message>
         <source>above %1 (unnoticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>über %1 (auf keiner gezeigten Stufe bemerkt)</translation>
     </message>
     <message>
         <source>Amplification: %1
 Hindrance: not measured
 Calibrated %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung: %1
+Hemmung: nicht gemessen
+Kalibriert am %2</translation>
     </message>
     <message>
         <source>Not calibrated yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch nicht kalibriert.</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbekannt</translation>
     </message>
     <message>
         <source>No gain can be chosen yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch kann keine Verstärkung gewählt werden</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished"></translation>
+        <translation>Spiel</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Status</translation>
     </message>
     <message>
         <source>Trials</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuche</translation>
     </message>
     <message>
         <source>Success</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfolg</translation>
     </message>
     <message>
         <source>Mean gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere Verstärkung</translation>
     </message>
     <message>
         <source>80 % of the amplification JND (%1) gives %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % der Verstärkungs-JND (%1) ergeben %2.</translation>
     </message>
     <message>
         <source>Performance-based: the first session starts at %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Leistungsabhängig: Die erste Sitzung beginnt bei %1.</translation>
     </message>
     <message>
         <source>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Leistungsabhängig: Nach %1 Erfolgen in %2 Versuchen bei %3 schlägt die Regel %4 vor.</translation>
     </message>
     <message>
         <source>The program&apos;s fixed gain: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die feste Verstärkung des Programms: %1.</translation>
     </message>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sicherheitsgrenzen (%1 bis %2, höchstens %3 Änderung seit der letzten Sitzung) setzen sie auf %4.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Name:</translation>
     </message>
     <message>
         <source>&amp;Games:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Spiele:</translation>
     </message>
     <message>
         <source>Sessions a &amp;week:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungen pro &amp;Woche:</translation>
     </message>
     <message>
         <source>&amp;Trials a session:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Versuche pro Sitzung:</translation>
     </message>
     <message>
         <source>Gain &amp;policy:</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkungs&amp;regel:</translation>
     </message>
     <message>
         <source>Ga&amp;in (fixed, or the first session):</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkun&amp;g (fest, oder erste Sitzung):</translation>
     </message>
     <message>
         <source>&amp;Lowest gain (hindrance limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Niedrigste Verstärkung (Hemmungsgrenze):</translation>
     </message>
     <message>
         <source>&amp;Highest gain (amplification limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Höchste Verstärkung (Verstärkungsgrenze):</translation>
     </message>
     <message>
         <source>&amp;Save the program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programm &amp;speichern</translation>
     </message>
     <message>
         <source>Program of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Programm von %1</translation>
     </message>
     <message>
         <source>Reaching program</source>
-        <translation type="unfinished"></translation>
+        <translation>Greifprogramm</translation>
     </message>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gespeichert: Dies ist jetzt das aktive Programm des Patienten.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgressPage</name>
     <message>
         <source>Gain and detection threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung und Wahrnehmungsschwelle</translation>
     </message>
     <message>
         <source>Success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfolgsquote</translation>
     </message>
     <message>
         <source>Movement time</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungszeit</translation>
     </message>
     <message>
         <source>Peak speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Spitzengeschwindigkeit</translation>
     </message>
     <message>
         <source>Smoothness (SPARC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Glätte (SPARC)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Weglängenverhältnis</translation>
     </message>
     <message>
         <source>Progress of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf von %1</translation>
     </message>
     <message>
         <source>Gain (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung (dB)</translation>
     </message>
     <message>
         <source>JND (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>JND (dB)</translation>
     </message>
     <message>
         <source>Success (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfolg (%)</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungszeit (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spitzengeschwindigkeit (m/s)</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fragebögen, klinische Skalen und der PDF-Bericht sind nicht Teil dieser Version. Mit egoreach-cli erfasste Antworten bleiben erhalten und erscheinen hier.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::SessionPage</name>
     <message>
         <source>Trials of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuche der Sitzung</translation>
     </message>
     <message>
         <source>Hand paths of the selected trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Handwege des gewählten Versuchs</translation>
     </message>
     <message>
         <source>Session of %1 — %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung vom %1 — %2, %3</translation>
     </message>
     <message>
         <source>No trial selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Versuch gewählt</translation>
     </message>
     <message>
         <source>Hand paths of trial %1 (side view)</source>
-        <translation type="unfinished"></translation>
+        <translation>Handwege von Versuch %1 (Seitenansicht)</translation>
     </message>
     <message>
         <source>Real hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Echte Hand</translation>
     </message>
     <message>
         <source>Displayed hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Angezeigte Hand</translation>
     </message>
     <message>
         <source>Horizontal distance from the start (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Horizontaler Abstand vom Start (m)</translation>
     </message>
     <message>
         <source>Height (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe (m)</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::TrialTableModel</name>
     <message>
         <source>reached</source>
-        <translation type="unfinished"></translation>
+        <translation>erreicht</translation>
     </message>
     <message>
         <source>missed</source>
-        <translation type="unfinished"></translation>
+        <translation>verfehlt</translation>
     </message>
     <message>
         <source>noticed</source>
-        <translation type="unfinished"></translation>
+        <translation>bemerkt</translation>
     </message>
     <message>
         <source>unnoticed</source>
-        <translation type="unfinished"></translation>
+        <translation>unbemerkt</translation>
     </message>
     <message>
         <source>Trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuch</translation>
     </message>
     <message>
         <source>Outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnis</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstärkung</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungszeit (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spitzengeschwindigkeit (m/s)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Weglängenverhältnis</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
     <message>
         <source>Distortion</source>
-        <translation type="unfinished"></translation>
+        <translation>Verzerrung</translation>
     </message>
 </context>
 </TS>

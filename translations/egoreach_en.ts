@@ -5,880 +5,881 @@
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dB (×%2)</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>left</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>right</translation>
     </message>
     <message>
         <source>both</source>
-        <translation type="unfinished"></translation>
+        <translation>both</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>none</translation>
     </message>
     <message>
         <source>left-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>left-handed</translation>
     </message>
     <message>
         <source>right-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>right-handed</translation>
     </message>
     <message>
         <source>ambidextrous</source>
-        <translation type="unfinished"></translation>
+        <translation>ambidextrous</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unknown</translation>
     </message>
     <message>
         <source>female</source>
-        <translation type="unfinished"></translation>
+        <translation>female</translation>
     </message>
     <message>
         <source>male</source>
-        <translation type="unfinished"></translation>
+        <translation>male</translation>
     </message>
     <message>
         <source>other</source>
-        <translation type="unfinished"></translation>
+        <translation>other</translation>
     </message>
     <message>
         <source>80 % of the JND (unnoticed help)</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % of the JND (unnoticed help)</translation>
     </message>
     <message>
         <source>performance-based</source>
-        <translation type="unfinished"></translation>
+        <translation>performance-based</translation>
     </message>
     <message>
         <source>fixed gain</source>
-        <translation type="unfinished"></translation>
+        <translation>fixed gain</translation>
     </message>
     <message>
         <source>administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>administrator</translation>
     </message>
     <message>
         <source>therapist</source>
-        <translation type="unfinished"></translation>
+        <translation>therapist</translation>
     </message>
     <message>
         <source>patient kiosk</source>
-        <translation type="unfinished"></translation>
+        <translation>patient kiosk</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>running</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>completed</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>stopped</translation>
     </message>
     <message>
         <source>interrupted</source>
-        <translation type="unfinished"></translation>
+        <translation>interrupted</translation>
     </message>
     <message>
         <source>Give the program a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Give the program a name.</translation>
     </message>
     <message>
         <source>Choose at least one game.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choose at least one game.</translation>
     </message>
     <message>
         <source>Between 1 and 21 sessions a week.</source>
-        <translation type="unfinished"></translation>
+        <translation>Between 1 and 21 sessions a week.</translation>
     </message>
     <message>
         <source>Between 1 and 1000 trials a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Between 1 and 1000 trials a session.</translation>
     </message>
     <message>
         <source>Choose a gain policy.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choose a gain policy.</translation>
     </message>
     <message>
         <source>Between -20 and +20 dB.</source>
-        <translation type="unfinished"></translation>
+        <translation>Between -20 and +20 dB.</translation>
     </message>
     <message>
         <source>The lowest gain is a hindrance limit: 0 dB or below.</source>
-        <translation type="unfinished"></translation>
+        <translation>The lowest gain is a hindrance limit: 0 dB or below.</translation>
     </message>
     <message>
         <source>The highest gain is an amplification limit: 0 dB or above.</source>
-        <translation type="unfinished"></translation>
+        <translation>The highest gain is an amplification limit: 0 dB or above.</translation>
     </message>
     <message>
         <source>The gain must lie within the safety limits (%1 to %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>The gain must lie within the safety limits (%1 to %2).</translation>
     </message>
     <message>
         <source>This policy needs the patient&apos;s JND: calibrate the patient first.</source>
-        <translation type="unfinished"></translation>
+        <translation>This policy needs the patient&apos;s JND: calibrate the patient first.</translation>
     </message>
     <message>
         <source>The gain %1 is above the patient&apos;s JND (%2): the patient will probably notice the distortion.</source>
-        <translation type="unfinished"></translation>
+        <translation>The gain %1 is above the patient&apos;s JND (%2): the patient will probably notice the distortion.</translation>
     </message>
     <message>
         <source>The highest gain allowed (%1) is above the patient&apos;s JND (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>The highest gain allowed (%1) is above the patient&apos;s JND (%2).</translation>
     </message>
     <message>
         <source>The safety limits cut the policy&apos;s gain: it proposes %1, the limits allow at most %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>The safety limits cut the policy&apos;s gain: it proposes %1, the limits allow at most %2.</translation>
     </message>
     <message>
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
-        <translation type="unfinished"></translation>
+        <translation>The safety limits leave a single gain: a performance-based policy cannot adapt it.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
     <message>
         <source>Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>Administration</translation>
     </message>
     <message>
         <source>&amp;Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Accounts</translation>
     </message>
     <message>
         <source>Audit &amp;log</source>
-        <translation type="unfinished"></translation>
+        <translation>Audit &amp;log</translation>
     </message>
     <message>
         <source>&amp;Database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Database</translation>
     </message>
     <message>
         <source>Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>Accounts</translation>
     </message>
     <message>
         <source>&amp;Unlock the selected account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Unlock the selected account</translation>
     </message>
     <message>
         <source>New account</source>
-        <translation type="unfinished"></translation>
+        <translation>New account</translation>
     </message>
     <message>
         <source>User &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>User &amp;name:</translation>
     </message>
     <message>
         <source>&amp;Full name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Full name:</translation>
     </message>
     <message>
         <source>&amp;Role:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Role:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>Kiosk&apos;s &amp;patient:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kiosk&apos;s &amp;patient:</translation>
     </message>
     <message>
         <source>&amp;Create the account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Create the account</translation>
     </message>
     <message>
         <source>%1 is unlocked.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 is unlocked.</translation>
     </message>
     <message>
         <source>Filter by user</source>
-        <translation type="unfinished"></translation>
+        <translation>Filter by user</translation>
     </message>
     <message>
         <source>Filter by patient number</source>
-        <translation type="unfinished"></translation>
+        <translation>Filter by patient number</translation>
     </message>
     <message>
         <source>Only between these &amp;dates</source>
-        <translation type="unfinished"></translation>
+        <translation>Only between these &amp;dates</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>From</translation>
     </message>
     <message>
         <source>To (inclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>To (inclusive)</translation>
     </message>
     <message>
         <source>&amp;User:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;User:</translation>
     </message>
     <message>
         <source>&amp;Patient number:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patient number:</translation>
     </message>
     <message>
         <source>From / to:</source>
-        <translation type="unfinished"></translation>
+        <translation>From / to:</translation>
     </message>
     <message>
         <source>Audit log</source>
-        <translation type="unfinished"></translation>
+        <translation>Audit log</translation>
     </message>
     <message>
         <source>&amp;Back up…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Back up…</translation>
     </message>
     <message>
         <source>&amp;Restore…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Restore…</translation>
     </message>
     <message>
         <source>&amp;Check the database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Check the database</translation>
     </message>
     <message>
         <source>Database location (used at the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Database location (used at the next start)</translation>
     </message>
     <message>
         <source>SQLite file on this computer</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite file on this computer</translation>
     </message>
     <message>
         <source>PostgreSQL server (several workstations)</source>
-        <translation type="unfinished"></translation>
+        <translation>PostgreSQL server (several workstations)</translation>
     </message>
     <message>
         <source>&amp;Kind:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Kind:</translation>
     </message>
     <message>
         <source>SQLite &amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite &amp;file:</translation>
     </message>
     <message>
         <source>PostgreSQL &amp;connection:</source>
-        <translation type="unfinished"></translation>
+        <translation>PostgreSQL &amp;connection:</translation>
     </message>
     <message>
         <source>&amp;Save the location</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Save the location</translation>
     </message>
     <message>
         <source>Back up the database to</source>
-        <translation type="unfinished"></translation>
+        <translation>Back up the database to</translation>
     </message>
     <message>
         <source>SQLite (*.sqlite)</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite (*.sqlite)</translation>
     </message>
     <message>
         <source>Backed up to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Backed up to %1.</translation>
     </message>
     <message>
         <source>Restore the database from</source>
-        <translation type="unfinished"></translation>
+        <translation>Restore the database from</translation>
     </message>
     <message>
         <source>Restore</source>
-        <translation type="unfinished"></translation>
+        <translation>Restore</translation>
     </message>
     <message>
         <source>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</source>
-        <translation type="unfinished"></translation>
+        <translation>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</translation>
     </message>
     <message>
         <source>Restored from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Restored from %1.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>User name</translation>
     </message>
     <message>
         <source>Full name</source>
-        <translation type="unfinished"></translation>
+        <translation>Full name</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished"></translation>
+        <translation>Role</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>State</translation>
     </message>
     <message>
         <source>inactive</source>
-        <translation type="unfinished"></translation>
+        <translation>inactive</translation>
     </message>
     <message>
         <source>locked</source>
-        <translation type="unfinished"></translation>
+        <translation>locked</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>active</translation>
     </message>
     <message>
         <source>(none: staff account)</source>
-        <translation type="unfinished"></translation>
+        <translation>(none: staff account)</translation>
     </message>
     <message>
         <source>Database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Database: %1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter a user name.</translation>
     </message>
     <message>
         <source>Enter the person&apos;s name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter the person&apos;s name.</translation>
     </message>
     <message>
         <source>Choose a role.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choose a role.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>The password needs at least %1 characters.</translation>
     </message>
     <message>
         <source>A kiosk account belongs to one patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>A kiosk account belongs to one patient.</translation>
     </message>
     <message>
         <source>Only a kiosk account belongs to a patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Only a kiosk account belongs to a patient.</translation>
     </message>
     <message>
         <source>This user name is already taken.</source>
-        <translation type="unfinished"></translation>
+        <translation>This user name is already taken.</translation>
     </message>
     <message>
         <source>Account %1 created.</source>
-        <translation type="unfinished"></translation>
+        <translation>Account %1 created.</translation>
     </message>
     <message>
         <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saved: the dashboard opens this database at its next start.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Backing up the database…</translation>
     </message>
     <message>
         <source>Restoring the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Restoring the database…</translation>
     </message>
     <message>
         <source>Checking the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Checking the database…</translation>
     </message>
     <message>
         <source>The database is intact (schema version %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>The database is intact (schema version %1).</translation>
     </message>
     <message>
         <source>The database has problems:</source>
-        <translation type="unfinished"></translation>
+        <translation>The database has problems:</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>When</translation>
     </message>
     <message>
         <source>Who</source>
-        <translation type="unfinished"></translation>
+        <translation>Who</translation>
     </message>
     <message>
         <source>Action</source>
-        <translation type="unfinished"></translation>
+        <translation>Action</translation>
     </message>
     <message>
         <source>Table</source>
-        <translation type="unfinished"></translation>
+        <translation>Table</translation>
     </message>
     <message>
         <source>Row</source>
-        <translation type="unfinished"></translation>
+        <translation>Row</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>Details</source>
-        <translation type="unfinished"></translation>
+        <translation>Details</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
-        <translation type="unfinished"></translation>
+        <translation>Welcome to EgoReach</translation>
     </message>
     <message>
         <source>There is no clinical database yet. It will be created at:</source>
-        <translation type="unfinished"></translation>
+        <translation>There is no clinical database yet. It will be created at:</translation>
     </message>
     <message>
         <source>A new clinic with its first administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>A new clinic with its first administrator</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;User name:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Repeat the password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Repeat the password:</translation>
     </message>
     <message>
         <source>&amp;Create the clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Create the clinic</translation>
     </message>
     <message>
         <source>Or try the product first</source>
-        <translation type="unfinished"></translation>
+        <translation>Or try the product first</translation>
     </message>
     <message>
         <source>The demonstration clinic has patients with simulated sessions.</source>
-        <translation type="unfinished"></translation>
+        <translation>The demonstration clinic has patients with simulated sessions.</translation>
     </message>
     <message>
         <source>Open the &amp;demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Open the &amp;demonstration clinic</translation>
     </message>
     <message>
         <source>Demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Demonstration clinic</translation>
     </message>
     <message>
         <source>Sign in with one of these accounts:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sign in with one of these accounts:
+%1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter a user name.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>The password needs at least %1 characters.</translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
-        <translation type="unfinished"></translation>
+        <translation>The two passwords differ.</translation>
     </message>
     <message>
         <source>Building the demonstration clinic…</source>
-        <translation type="unfinished"></translation>
+        <translation>Building the demonstration clinic…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::GameProcess</name>
     <message>
         <source>The game could not be started (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>The game could not be started (%1).</translation>
     </message>
     <message>
         <source>The game stopped unexpectedly (crashed or was killed).</source>
-        <translation type="unfinished"></translation>
+        <translation>The game stopped unexpectedly (crashed or was killed).</translation>
     </message>
     <message>
         <source>The game ended with an error (exit status %1): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>The game ended with an error (exit status %1): %2</translation>
     </message>
     <message>
         <source>no message</source>
-        <translation type="unfinished"></translation>
+        <translation>no message</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
-        <translation type="unfinished"></translation>
+        <translation>Hello! Today&apos;s exercises</translation>
     </message>
     <message>
         <source>Nothing is prescribed for today. Please ask your therapist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nothing is prescribed for today. Please ask your therapist.</translation>
     </message>
     <message>
         <source>Start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Start: %1</translation>
     </message>
     <message>
         <source>Well done, the session is over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Well done, the session is over.</translation>
     </message>
     <message>
         <source>The session is running…</source>
-        <translation type="unfinished"></translation>
+        <translation>The session is running…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LockPage</name>
     <message>
         <source>The screen is locked</source>
-        <translation type="unfinished"></translation>
+        <translation>The screen is locked</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Password</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Unlock</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Unlock</translation>
     </message>
     <message>
         <source>S&amp;witch user</source>
-        <translation type="unfinished"></translation>
+        <translation>S&amp;witch user</translation>
     </message>
     <message>
         <source>Signed in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Signed in: %1</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LoginDialog</name>
     <message>
         <source>This account is locked after too many wrong passwords. Try again later or ask an administrator to unlock it.</source>
-        <translation type="unfinished"></translation>
+        <translation>This account is locked after too many wrong passwords. Try again later or ask an administrator to unlock it.</translation>
     </message>
     <message>
         <source>Wrong user name or password.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wrong user name or password.</translation>
     </message>
     <message>
         <source>EgoReach — sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach — sign in</translation>
     </message>
     <message>
         <source>Sign in with your EgoReach account.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sign in with your EgoReach account.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>User name</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Password</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;User name:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sign in</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quit</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::MainWindow</name>
     <message>
         <source>EgoReach dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach dashboard</translation>
     </message>
     <message>
         <source>Signed in as %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Signed in as %1 (%2)</translation>
     </message>
     <message>
         <source>&amp;Dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dashboard</translation>
     </message>
     <message>
         <source>&amp;Lock the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lock the screen</translation>
     </message>
     <message>
         <source>&amp;Sign out</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sign out</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quit</translation>
     </message>
     <message>
         <source>&amp;Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patients</translation>
     </message>
     <message>
         <source>Patient &amp;list</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient &amp;list</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;New patient…</translation>
     </message>
     <message>
         <source>&amp;Overview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Overview</translation>
     </message>
     <message>
         <source>P&amp;rogram</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogram</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;gress</translation>
     </message>
     <message>
         <source>&amp;Questionnaires and scales</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Questionnaires and scales</translation>
     </message>
     <message>
         <source>&amp;Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Administration</translation>
     </message>
     <message>
         <source>&amp;Accounts, audit log and database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Accounts, audit log and database</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Settings</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Language</translation>
     </message>
     <message>
         <source>The system&apos;s language</source>
-        <translation type="unfinished"></translation>
+        <translation>The system&apos;s language</translation>
     </message>
     <message>
         <source>&amp;Idle time before locking…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idle time before locking…</translation>
     </message>
     <message>
         <source>Screen lock</source>
-        <translation type="unfinished"></translation>
+        <translation>Screen lock</translation>
     </message>
     <message>
         <source>Lock the screen after this many idle minutes (0: never):</source>
-        <translation type="unfinished"></translation>
+        <translation>Lock the screen after this many idle minutes (0: never):</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
     <message>
         <source>Edit patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Edit patient</translation>
     </message>
     <message>
         <source>New patient</source>
-        <translation type="unfinished"></translation>
+        <translation>New patient</translation>
     </message>
     <message>
         <source>optional; identifying, shown only when asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>optional; identifying, shown only when asked for</translation>
     </message>
     <message>
         <source>optional, e.g. 1956</source>
-        <translation type="unfinished"></translation>
+        <translation>optional, e.g. 1956</translation>
     </message>
     <message>
         <source>optional, metres, e.g. 1.72</source>
-        <translation type="unfinished"></translation>
+        <translation>optional, metres, e.g. 1.72</translation>
     </message>
     <message>
         <source>&amp;Pseudonym:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pseudonym:</translation>
     </message>
     <message>
         <source>Full &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Full &amp;name:</translation>
     </message>
     <message>
         <source>&amp;Year of birth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Year of birth:</translation>
     </message>
     <message>
         <source>Se&amp;x:</source>
-        <translation type="unfinished"></translation>
+        <translation>Se&amp;x:</translation>
     </message>
     <message>
         <source>&amp;Handedness:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Handedness:</translation>
     </message>
     <message>
         <source>&amp;Affected side:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Affected side:</translation>
     </message>
     <message>
         <source>H&amp;eight (m):</source>
-        <translation type="unfinished"></translation>
+        <translation>H&amp;eight (m):</translation>
     </message>
     <message>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;otes:</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Save</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancel</translation>
     </message>
     <message>
         <source>Enter a pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter a pseudonym.</translation>
     </message>
     <message>
         <source>Enter a year between %1 and %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter a year between %1 and %2.</translation>
     </message>
     <message>
         <source>Another patient already has this pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Another patient already has this pseudonym.</translation>
     </message>
     <message>
         <source>A pseudonym has at most %1 characters (an accented letter counts as two).</source>
-        <translation type="unfinished"></translation>
+        <translation>A pseudonym has at most %1 characters (an accented letter counts as two).</translation>
     </message>
     <message>
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enter the standing height in metres, more than %1 and less than %2.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>never</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonym</translation>
     </message>
     <message>
         <source>Affected side</source>
-        <translation type="unfinished"></translation>
+        <translation>Affected side</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessions</translation>
     </message>
     <message>
         <source>Last session</source>
-        <translation type="unfinished"></translation>
+        <translation>Last session</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListPage</name>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Search:</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonym</translation>
     </message>
     <message>
         <source>Search patients by pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Search patients by pseudonym</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;New patient…</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Open</translation>
     </message>
     <message>
         <source>Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>Patients</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientPage</name>
     <message>
         <source>&amp;Edit…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Edit…</translation>
     </message>
     <message>
         <source>P&amp;rogram…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogram…</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;gress</translation>
     </message>
     <message>
         <source>Active program</source>
-        <translation type="unfinished"></translation>
+        <translation>Active program</translation>
     </message>
     <message>
         <source>Detection threshold (JND)</source>
-        <translation type="unfinished"></translation>
+        <translation>Detection threshold (JND)</translation>
     </message>
     <message>
         <source>Next session&apos;s gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Next session&apos;s gain</translation>
     </message>
     <message>
         <source>Last sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Last sessions</translation>
     </message>
     <message>
         <source>born %1</source>
-        <translation type="unfinished"></translation>
+        <translation>born %1</translation>
     </message>
     <message>
         <source>affected side: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>affected side: %1</translation>
     </message>
     <message>
         <source>height %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>height %1 m</translation>
     </message>
     <message>
         <source>%1
@@ -886,284 +887,290 @@ Games: %2
 %3 sessions a week, %4 trials each
 Policy: %5
 Safety limits: %6 to %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+Games: %2
+%3 sessions a week, %4 trials each
+Policy: %5
+Safety limits: %6 to %7</translation>
     </message>
     <message>
         <source>No program prescribed.</source>
-        <translation type="unfinished"></translation>
+        <translation>No program prescribed.</translation>
     </message>
     <message>
         <source>below %1 (noticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>below %1 (noticed at every level presented)</translation>
     </message>
     <message>
         <source>above %1 (unnoticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>above %1 (unnoticed at every level presented)</translation>
     </message>
     <message>
         <source>Amplification: %1
 Hindrance: not measured
 Calibrated %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplification: %1
+Hindrance: not measured
+Calibrated %2</translation>
     </message>
     <message>
         <source>Not calibrated yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Not calibrated yet.</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Unknown</translation>
     </message>
     <message>
         <source>No gain can be chosen yet</source>
-        <translation type="unfinished"></translation>
+        <translation>No gain can be chosen yet</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Started</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished"></translation>
+        <translation>Game</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Status</translation>
     </message>
     <message>
         <source>Trials</source>
-        <translation type="unfinished"></translation>
+        <translation>Trials</translation>
     </message>
     <message>
         <source>Success</source>
-        <translation type="unfinished"></translation>
+        <translation>Success</translation>
     </message>
     <message>
         <source>Mean gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Mean gain</translation>
     </message>
     <message>
         <source>80 % of the amplification JND (%1) gives %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % of the amplification JND (%1) gives %2.</translation>
     </message>
     <message>
         <source>Performance-based: the first session starts at %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Performance-based: the first session starts at %1.</translation>
     </message>
     <message>
         <source>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</translation>
     </message>
     <message>
         <source>The program&apos;s fixed gain: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>The program&apos;s fixed gain: %1.</translation>
     </message>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Name:</translation>
     </message>
     <message>
         <source>&amp;Games:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Games:</translation>
     </message>
     <message>
         <source>Sessions a &amp;week:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessions a &amp;week:</translation>
     </message>
     <message>
         <source>&amp;Trials a session:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Trials a session:</translation>
     </message>
     <message>
         <source>Gain &amp;policy:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain &amp;policy:</translation>
     </message>
     <message>
         <source>Ga&amp;in (fixed, or the first session):</source>
-        <translation type="unfinished"></translation>
+        <translation>Ga&amp;in (fixed, or the first session):</translation>
     </message>
     <message>
         <source>&amp;Lowest gain (hindrance limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lowest gain (hindrance limit):</translation>
     </message>
     <message>
         <source>&amp;Highest gain (amplification limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Highest gain (amplification limit):</translation>
     </message>
     <message>
         <source>&amp;Save the program</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Save the program</translation>
     </message>
     <message>
         <source>Program of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Program of %1</translation>
     </message>
     <message>
         <source>Reaching program</source>
-        <translation type="unfinished"></translation>
+        <translation>Reaching program</translation>
     </message>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saved: this is now the patient&apos;s active program.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgressPage</name>
     <message>
         <source>Gain and detection threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain and detection threshold</translation>
     </message>
     <message>
         <source>Success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Success rate</translation>
     </message>
     <message>
         <source>Movement time</source>
-        <translation type="unfinished"></translation>
+        <translation>Movement time</translation>
     </message>
     <message>
         <source>Peak speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Peak speed</translation>
     </message>
     <message>
         <source>Smoothness (SPARC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Smoothness (SPARC)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Path length ratio</translation>
     </message>
     <message>
         <source>Progress of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Progress of %1</translation>
     </message>
     <message>
         <source>Gain (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain (dB)</translation>
     </message>
     <message>
         <source>JND (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>JND (dB)</translation>
     </message>
     <message>
         <source>Success (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Success (%)</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Movement time (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Peak speed (m/s)</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::SessionPage</name>
     <message>
         <source>Trials of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Trials of the session</translation>
     </message>
     <message>
         <source>Hand paths of the selected trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Hand paths of the selected trial</translation>
     </message>
     <message>
         <source>Session of %1 — %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Session of %1 — %2, %3</translation>
     </message>
     <message>
         <source>No trial selected</source>
-        <translation type="unfinished"></translation>
+        <translation>No trial selected</translation>
     </message>
     <message>
         <source>Hand paths of trial %1 (side view)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hand paths of trial %1 (side view)</translation>
     </message>
     <message>
         <source>Real hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Real hand</translation>
     </message>
     <message>
         <source>Displayed hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Displayed hand</translation>
     </message>
     <message>
         <source>Horizontal distance from the start (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Horizontal distance from the start (m)</translation>
     </message>
     <message>
         <source>Height (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Height (m)</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::TrialTableModel</name>
     <message>
         <source>reached</source>
-        <translation type="unfinished"></translation>
+        <translation>reached</translation>
     </message>
     <message>
         <source>missed</source>
-        <translation type="unfinished"></translation>
+        <translation>missed</translation>
     </message>
     <message>
         <source>noticed</source>
-        <translation type="unfinished"></translation>
+        <translation>noticed</translation>
     </message>
     <message>
         <source>unnoticed</source>
-        <translation type="unfinished"></translation>
+        <translation>unnoticed</translation>
     </message>
     <message>
         <source>Trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Trial</translation>
     </message>
     <message>
         <source>Outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Outcome</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Movement time (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Peak speed (m/s)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Path length ratio</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
     <message>
         <source>Distortion</source>
-        <translation type="unfinished"></translation>
+        <translation>Distortion</translation>
     </message>
 </context>
 </TS>

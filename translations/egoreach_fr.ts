@@ -5,880 +5,881 @@
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dB (×%2)</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>gauche</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>droit</translation>
     </message>
     <message>
         <source>both</source>
-        <translation type="unfinished"></translation>
+        <translation>les deux</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun</translation>
     </message>
     <message>
         <source>left-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>gaucher</translation>
     </message>
     <message>
         <source>right-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>droitier</translation>
     </message>
     <message>
         <source>ambidextrous</source>
-        <translation type="unfinished"></translation>
+        <translation>ambidextre</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>inconnu</translation>
     </message>
     <message>
         <source>female</source>
-        <translation type="unfinished"></translation>
+        <translation>femme</translation>
     </message>
     <message>
         <source>male</source>
-        <translation type="unfinished"></translation>
+        <translation>homme</translation>
     </message>
     <message>
         <source>other</source>
-        <translation type="unfinished"></translation>
+        <translation>autre</translation>
     </message>
     <message>
         <source>80 % of the JND (unnoticed help)</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % du JND (aide non perçue)</translation>
     </message>
     <message>
         <source>performance-based</source>
-        <translation type="unfinished"></translation>
+        <translation>selon la performance</translation>
     </message>
     <message>
         <source>fixed gain</source>
-        <translation type="unfinished"></translation>
+        <translation>gain fixe</translation>
     </message>
     <message>
         <source>administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>administrateur</translation>
     </message>
     <message>
         <source>therapist</source>
-        <translation type="unfinished"></translation>
+        <translation>thérapeute</translation>
     </message>
     <message>
         <source>patient kiosk</source>
-        <translation type="unfinished"></translation>
+        <translation>borne patient</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>en cours</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>terminée</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêtée</translation>
     </message>
     <message>
         <source>interrupted</source>
-        <translation type="unfinished"></translation>
+        <translation>interrompue</translation>
     </message>
     <message>
         <source>Give the program a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Donnez un nom au programme.</translation>
     </message>
     <message>
         <source>Choose at least one game.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez au moins un jeu.</translation>
     </message>
     <message>
         <source>Between 1 and 21 sessions a week.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entre 1 et 21 séances par semaine.</translation>
     </message>
     <message>
         <source>Between 1 and 1000 trials a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entre 1 et 1000 essais par séance.</translation>
     </message>
     <message>
         <source>Choose a gain policy.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez une politique de gain.</translation>
     </message>
     <message>
         <source>Between -20 and +20 dB.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entre -20 et +20 dB.</translation>
     </message>
     <message>
         <source>The lowest gain is a hindrance limit: 0 dB or below.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain le plus bas est une limite de freinage : 0 dB ou moins.</translation>
     </message>
     <message>
         <source>The highest gain is an amplification limit: 0 dB or above.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain le plus haut est une limite d&apos;amplification : 0 dB ou plus.</translation>
     </message>
     <message>
         <source>The gain must lie within the safety limits (%1 to %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain doit rester dans les limites de sécurité (%1 à %2).</translation>
     </message>
     <message>
         <source>This policy needs the patient&apos;s JND: calibrate the patient first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette politique a besoin du JND du patient : calibrez d’abord le patient.</translation>
     </message>
     <message>
         <source>The gain %1 is above the patient&apos;s JND (%2): the patient will probably notice the distortion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain %1 dépasse le JND du patient (%2) : le patient remarquera probablement la distorsion.</translation>
     </message>
     <message>
         <source>The highest gain allowed (%1) is above the patient&apos;s JND (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain maximal autorisé (%1) dépasse le JND du patient (%2).</translation>
     </message>
     <message>
         <source>The safety limits cut the policy&apos;s gain: it proposes %1, the limits allow at most %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les limites de sécurité réduisent le gain de la politique : elle propose %1, les limites permettent au plus %2.</translation>
     </message>
     <message>
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les limites de sécurité ne laissent qu’un seul gain : une politique selon la performance ne peut pas l’adapter.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
     <message>
         <source>Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>Administration</translation>
     </message>
     <message>
         <source>&amp;Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Comptes</translation>
     </message>
     <message>
         <source>Audit &amp;log</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Journal d’audit</translation>
     </message>
     <message>
         <source>&amp;Database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Base de données</translation>
     </message>
     <message>
         <source>Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>Comptes</translation>
     </message>
     <message>
         <source>&amp;Unlock the selected account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Déverrouiller le compte choisi</translation>
     </message>
     <message>
         <source>New account</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouveau compte</translation>
     </message>
     <message>
         <source>User &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom d’utilisateur :</translation>
     </message>
     <message>
         <source>&amp;Full name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom &amp;complet :</translation>
     </message>
     <message>
         <source>&amp;Role:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rôle :</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mot de passe :</translation>
     </message>
     <message>
         <source>Kiosk&apos;s &amp;patient:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patient de la borne :</translation>
     </message>
     <message>
         <source>&amp;Create the account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Créer le compte</translation>
     </message>
     <message>
         <source>%1 is unlocked.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 est déverrouillé.</translation>
     </message>
     <message>
         <source>Filter by user</source>
-        <translation type="unfinished"></translation>
+        <translation>Filtrer par utilisateur</translation>
     </message>
     <message>
         <source>Filter by patient number</source>
-        <translation type="unfinished"></translation>
+        <translation>Filtrer par numéro de patient</translation>
     </message>
     <message>
         <source>Only between these &amp;dates</source>
-        <translation type="unfinished"></translation>
+        <translation>Seulement entre ces &amp;dates</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>Du</translation>
     </message>
     <message>
         <source>To (inclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>Au (inclus)</translation>
     </message>
     <message>
         <source>&amp;User:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Utilisateur :</translation>
     </message>
     <message>
         <source>&amp;Patient number:</source>
-        <translation type="unfinished"></translation>
+        <translation>Numéro du &amp;patient :</translation>
     </message>
     <message>
         <source>From / to:</source>
-        <translation type="unfinished"></translation>
+        <translation>Du / au :</translation>
     </message>
     <message>
         <source>Audit log</source>
-        <translation type="unfinished"></translation>
+        <translation>Journal d’audit</translation>
     </message>
     <message>
         <source>&amp;Back up…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sauvegarder…</translation>
     </message>
     <message>
         <source>&amp;Restore…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Restaurer…</translation>
     </message>
     <message>
         <source>&amp;Check the database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vérifier la base</translation>
     </message>
     <message>
         <source>Database location (used at the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Emplacement de la base (utilisé au prochain démarrage)</translation>
     </message>
     <message>
         <source>SQLite file on this computer</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier SQLite sur cet ordinateur</translation>
     </message>
     <message>
         <source>PostgreSQL server (several workstations)</source>
-        <translation type="unfinished"></translation>
+        <translation>Serveur PostgreSQL (plusieurs postes)</translation>
     </message>
     <message>
         <source>&amp;Kind:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Type :</translation>
     </message>
     <message>
         <source>SQLite &amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fichier SQLite :</translation>
     </message>
     <message>
         <source>PostgreSQL &amp;connection:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Connexion PostgreSQL :</translation>
     </message>
     <message>
         <source>&amp;Save the location</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enregistrer l’emplacement</translation>
     </message>
     <message>
         <source>Back up the database to</source>
-        <translation type="unfinished"></translation>
+        <translation>Sauvegarder la base dans</translation>
     </message>
     <message>
         <source>SQLite (*.sqlite)</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite (*.sqlite)</translation>
     </message>
     <message>
         <source>Backed up to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sauvegardé dans %1.</translation>
     </message>
     <message>
         <source>Restore the database from</source>
-        <translation type="unfinished"></translation>
+        <translation>Restaurer la base depuis</translation>
     </message>
     <message>
         <source>Restore</source>
-        <translation type="unfinished"></translation>
+        <translation>Restaurer</translation>
     </message>
     <message>
         <source>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</source>
-        <translation type="unfinished"></translation>
+        <translation>Le contenu de la base sera remplacé par la sauvegarde %1. Chacun devra se reconnecter. Continuer ?</translation>
     </message>
     <message>
         <source>Restored from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Restauré depuis %1.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom d’utilisateur</translation>
     </message>
     <message>
         <source>Full name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom complet</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished"></translation>
+        <translation>Rôle</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>État</translation>
     </message>
     <message>
         <source>inactive</source>
-        <translation type="unfinished"></translation>
+        <translation>inactif</translation>
     </message>
     <message>
         <source>locked</source>
-        <translation type="unfinished"></translation>
+        <translation>verrouillé</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>actif</translation>
     </message>
     <message>
         <source>(none: staff account)</source>
-        <translation type="unfinished"></translation>
+        <translation>(aucun : compte du personnel)</translation>
     </message>
     <message>
         <source>Database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Base de données : %1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez un nom d’utilisateur.</translation>
     </message>
     <message>
         <source>Enter the person&apos;s name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez le nom de la personne.</translation>
     </message>
     <message>
         <source>Choose a role.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez un rôle.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le mot de passe doit avoir au moins %1 caractères.</translation>
     </message>
     <message>
         <source>A kiosk account belongs to one patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un compte de borne appartient à un patient.</translation>
     </message>
     <message>
         <source>Only a kiosk account belongs to a patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Seul un compte de borne appartient à un patient.</translation>
     </message>
     <message>
         <source>This user name is already taken.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce nom d’utilisateur est déjà pris.</translation>
     </message>
     <message>
         <source>Account %1 created.</source>
-        <translation type="unfinished"></translation>
+        <translation>Compte %1 créé.</translation>
     </message>
     <message>
         <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré : le tableau de bord ouvrira cette base au prochain démarrage.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Sauvegarde de la base…</translation>
     </message>
     <message>
         <source>Restoring the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Restauration de la base…</translation>
     </message>
     <message>
         <source>Checking the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérification de la base…</translation>
     </message>
     <message>
         <source>The database is intact (schema version %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>La base est intacte (version du schéma %1).</translation>
     </message>
     <message>
         <source>The database has problems:</source>
-        <translation type="unfinished"></translation>
+        <translation>La base a des problèmes :</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Quand</translation>
     </message>
     <message>
         <source>Who</source>
-        <translation type="unfinished"></translation>
+        <translation>Qui</translation>
     </message>
     <message>
         <source>Action</source>
-        <translation type="unfinished"></translation>
+        <translation>Action</translation>
     </message>
     <message>
         <source>Table</source>
-        <translation type="unfinished"></translation>
+        <translation>Table</translation>
     </message>
     <message>
         <source>Row</source>
-        <translation type="unfinished"></translation>
+        <translation>Ligne</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <source>Details</source>
-        <translation type="unfinished"></translation>
+        <translation>Détails</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
-        <translation type="unfinished"></translation>
+        <translation>Bienvenue dans EgoReach</translation>
     </message>
     <message>
         <source>There is no clinical database yet. It will be created at:</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n’y a pas encore de base clinique. Elle sera créée ici :</translation>
     </message>
     <message>
         <source>A new clinic with its first administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>Une nouvelle clinique avec son premier administrateur</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom d’utilisateur :</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mot de passe :</translation>
     </message>
     <message>
         <source>&amp;Repeat the password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Répétez le mot de passe :</translation>
     </message>
     <message>
         <source>&amp;Create the clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Créer la clinique</translation>
     </message>
     <message>
         <source>Or try the product first</source>
-        <translation type="unfinished"></translation>
+        <translation>Ou essayez d’abord le produit</translation>
     </message>
     <message>
         <source>The demonstration clinic has patients with simulated sessions.</source>
-        <translation type="unfinished"></translation>
+        <translation>La clinique de démonstration a des patients avec des séances simulées.</translation>
     </message>
     <message>
         <source>Open the &amp;demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir la clinique de &amp;démonstration</translation>
     </message>
     <message>
         <source>Demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Clinique de démonstration</translation>
     </message>
     <message>
         <source>Sign in with one of these accounts:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez-vous avec l’un de ces comptes :
+%1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez un nom d’utilisateur.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le mot de passe doit avoir au moins %1 caractères.</translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les deux mots de passe diffèrent.</translation>
     </message>
     <message>
         <source>Building the demonstration clinic…</source>
-        <translation type="unfinished"></translation>
+        <translation>Création de la clinique de démonstration…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::GameProcess</name>
     <message>
         <source>The game could not be started (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le jeu n’a pas pu démarrer (%1).</translation>
     </message>
     <message>
         <source>The game stopped unexpectedly (crashed or was killed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le jeu s’est arrêté de façon inattendue (plantage ou arrêt forcé).</translation>
     </message>
     <message>
         <source>The game ended with an error (exit status %1): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Le jeu s’est terminé sur une erreur (code de sortie %1) : %2</translation>
     </message>
     <message>
         <source>no message</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun message</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
-        <translation type="unfinished"></translation>
+        <translation>Bonjour ! Les exercices du jour</translation>
     </message>
     <message>
         <source>Nothing is prescribed for today. Please ask your therapist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rien n’est prescrit aujourd’hui. Demandez à votre thérapeute.</translation>
     </message>
     <message>
         <source>Start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Commencer : %1</translation>
     </message>
     <message>
         <source>Well done, the session is over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bravo, la séance est terminée.</translation>
     </message>
     <message>
         <source>The session is running…</source>
-        <translation type="unfinished"></translation>
+        <translation>La séance est en cours…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LockPage</name>
     <message>
         <source>The screen is locked</source>
-        <translation type="unfinished"></translation>
+        <translation>L’écran est verrouillé</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Mot de passe</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mot de passe :</translation>
     </message>
     <message>
         <source>&amp;Unlock</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Déverrouiller</translation>
     </message>
     <message>
         <source>S&amp;witch user</source>
-        <translation type="unfinished"></translation>
+        <translation>C&amp;hanger d’utilisateur</translation>
     </message>
     <message>
         <source>Signed in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecté : %1</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LoginDialog</name>
     <message>
         <source>This account is locked after too many wrong passwords. Try again later or ask an administrator to unlock it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce compte est verrouillé après trop de mots de passe erronés. Réessayez plus tard ou demandez à un administrateur de le déverrouiller.</translation>
     </message>
     <message>
         <source>Wrong user name or password.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom d’utilisateur ou mot de passe erroné.</translation>
     </message>
     <message>
         <source>EgoReach — sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach — connexion</translation>
     </message>
     <message>
         <source>Sign in with your EgoReach account.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez-vous avec votre compte EgoReach.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom d’utilisateur</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Mot de passe</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom d’utilisateur :</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mot de passe :</translation>
     </message>
     <message>
         <source>&amp;Sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Se connecter</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::MainWindow</name>
     <message>
         <source>EgoReach dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau de bord EgoReach</translation>
     </message>
     <message>
         <source>Signed in as %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecté en tant que %1 (%2)</translation>
     </message>
     <message>
         <source>&amp;Dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tableau de bord</translation>
     </message>
     <message>
         <source>&amp;Lock the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verrouiller l’écran</translation>
     </message>
     <message>
         <source>&amp;Sign out</source>
-        <translation type="unfinished"></translation>
+        <translation>Se &amp;déconnecter</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
     <message>
         <source>&amp;Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Patients</translation>
     </message>
     <message>
         <source>Patient &amp;list</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Liste des patients</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nouveau patient…</translation>
     </message>
     <message>
         <source>&amp;Overview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vue d’ensemble</translation>
     </message>
     <message>
         <source>P&amp;rogram</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramme</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;grès</translation>
     </message>
     <message>
         <source>&amp;Questionnaires and scales</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Questionnaires et échelles</translation>
     </message>
     <message>
         <source>&amp;Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Administration</translation>
     </message>
     <message>
         <source>&amp;Accounts, audit log and database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Comptes, journal d’audit et base</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Réglages</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Langue</translation>
     </message>
     <message>
         <source>The system&apos;s language</source>
-        <translation type="unfinished"></translation>
+        <translation>La langue du système</translation>
     </message>
     <message>
         <source>&amp;Idle time before locking…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Délai d’inactivité avant verrouillage…</translation>
     </message>
     <message>
         <source>Screen lock</source>
-        <translation type="unfinished"></translation>
+        <translation>Verrouillage de l’écran</translation>
     </message>
     <message>
         <source>Lock the screen after this many idle minutes (0: never):</source>
-        <translation type="unfinished"></translation>
+        <translation>Verrouiller l’écran après ce nombre de minutes d’inactivité (0 : jamais) :</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
     <message>
         <source>Edit patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Modifier le patient</translation>
     </message>
     <message>
         <source>New patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouveau patient</translation>
     </message>
     <message>
         <source>optional; identifying, shown only when asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>facultatif ; identifiant, affiché seulement sur demande</translation>
     </message>
     <message>
         <source>optional, e.g. 1956</source>
-        <translation type="unfinished"></translation>
+        <translation>facultatif, p. ex. 1956</translation>
     </message>
     <message>
         <source>optional, metres, e.g. 1.72</source>
-        <translation type="unfinished"></translation>
+        <translation>facultatif, en mètres, p. ex. 1,72</translation>
     </message>
     <message>
         <source>&amp;Pseudonym:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pseudonyme :</translation>
     </message>
     <message>
         <source>Full &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom complet :</translation>
     </message>
     <message>
         <source>&amp;Year of birth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Année de naissance :</translation>
     </message>
     <message>
         <source>Se&amp;x:</source>
-        <translation type="unfinished"></translation>
+        <translation>Se&amp;xe :</translation>
     </message>
     <message>
         <source>&amp;Handedness:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Latéralité :</translation>
     </message>
     <message>
         <source>&amp;Affected side:</source>
-        <translation type="unfinished"></translation>
+        <translation>Côté &amp;atteint :</translation>
     </message>
     <message>
         <source>H&amp;eight (m):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Taille (m) :</translation>
     </message>
     <message>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;otes :</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enregistrer</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Enter a pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez un pseudonyme.</translation>
     </message>
     <message>
         <source>Enter a year between %1 and %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez une année entre %1 et %2.</translation>
     </message>
     <message>
         <source>Another patient already has this pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un autre patient a déjà ce pseudonyme.</translation>
     </message>
     <message>
         <source>A pseudonym has at most %1 characters (an accented letter counts as two).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un pseudonyme a au plus %1 caractères (une lettre accentuée compte pour deux).</translation>
     </message>
     <message>
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez la taille debout en mètres, plus de %1 et moins de %2.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>jamais</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonyme</translation>
     </message>
     <message>
         <source>Affected side</source>
-        <translation type="unfinished"></translation>
+        <translation>Côté atteint</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Séances</translation>
     </message>
     <message>
         <source>Last session</source>
-        <translation type="unfinished"></translation>
+        <translation>Dernière séance</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListPage</name>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rechercher :</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonyme</translation>
     </message>
     <message>
         <source>Search patients by pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechercher des patients par pseudonyme</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nouveau patient…</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ouvrir</translation>
     </message>
     <message>
         <source>Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>Patients</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientPage</name>
     <message>
         <source>&amp;Edit…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Modifier…</translation>
     </message>
     <message>
         <source>P&amp;rogram…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramme…</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;grès</translation>
     </message>
     <message>
         <source>Active program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programme actif</translation>
     </message>
     <message>
         <source>Detection threshold (JND)</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuil de détection (JND)</translation>
     </message>
     <message>
         <source>Next session&apos;s gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain de la prochaine séance</translation>
     </message>
     <message>
         <source>Last sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Dernières séances</translation>
     </message>
     <message>
         <source>born %1</source>
-        <translation type="unfinished"></translation>
+        <translation>né(e) en %1</translation>
     </message>
     <message>
         <source>affected side: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>côté atteint : %1</translation>
     </message>
     <message>
         <source>height %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>taille %1 m</translation>
     </message>
     <message>
         <source>%1
@@ -886,284 +887,290 @@ Games: %2
 %3 sessions a week, %4 trials each
 Policy: %5
 Safety limits: %6 to %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+Jeux : %2
+%3 séances par semaine, %4 essais chacune
+Politique : %5
+Limites de sécurité : %6 à %7</translation>
     </message>
     <message>
         <source>No program prescribed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun programme prescrit.</translation>
     </message>
     <message>
         <source>below %1 (noticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>sous %1 (remarqué à chaque niveau présenté)</translation>
     </message>
     <message>
         <source>above %1 (unnoticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>au-dessus de %1 (non remarqué à chaque niveau présenté)</translation>
     </message>
     <message>
         <source>Amplification: %1
 Hindrance: not measured
 Calibrated %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplification : %1
+Freinage : non mesuré
+Calibré le %2</translation>
     </message>
     <message>
         <source>Not calibrated yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore calibré.</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Inconnu</translation>
     </message>
     <message>
         <source>No gain can be chosen yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun gain ne peut encore être choisi</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Début</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeu</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>État</translation>
     </message>
     <message>
         <source>Trials</source>
-        <translation type="unfinished"></translation>
+        <translation>Essais</translation>
     </message>
     <message>
         <source>Success</source>
-        <translation type="unfinished"></translation>
+        <translation>Réussite</translation>
     </message>
     <message>
         <source>Mean gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain moyen</translation>
     </message>
     <message>
         <source>80 % of the amplification JND (%1) gives %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % du JND d’amplification (%1) donne %2.</translation>
     </message>
     <message>
         <source>Performance-based: the first session starts at %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Selon la performance : la première séance commence à %1.</translation>
     </message>
     <message>
         <source>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Selon la performance : après %1 réussites en %2 essais à %3, la politique propose %4.</translation>
     </message>
     <message>
         <source>The program&apos;s fixed gain: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le gain fixe du programme : %1.</translation>
     </message>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les limites de sécurité (%1 à %2, au plus %3 de changement depuis la dernière séance) le ramènent à %4.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nom :</translation>
     </message>
     <message>
         <source>&amp;Games:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jeux :</translation>
     </message>
     <message>
         <source>Sessions a &amp;week:</source>
-        <translation type="unfinished"></translation>
+        <translation>Séances par &amp;semaine :</translation>
     </message>
     <message>
         <source>&amp;Trials a session:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Essais par séance :</translation>
     </message>
     <message>
         <source>Gain &amp;policy:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Politique de gain :</translation>
     </message>
     <message>
         <source>Ga&amp;in (fixed, or the first session):</source>
-        <translation type="unfinished"></translation>
+        <translation>Ga&amp;in (fixe, ou de la première séance) :</translation>
     </message>
     <message>
         <source>&amp;Lowest gain (hindrance limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain le plus &amp;bas (limite de freinage) :</translation>
     </message>
     <message>
         <source>&amp;Highest gain (amplification limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain le plus &amp;haut (limite d’amplification) :</translation>
     </message>
     <message>
         <source>&amp;Save the program</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Enregistrer le programme</translation>
     </message>
     <message>
         <source>Program of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Programme de %1</translation>
     </message>
     <message>
         <source>Reaching program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programme d’atteinte</translation>
     </message>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré : c’est maintenant le programme actif du patient.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgressPage</name>
     <message>
         <source>Gain and detection threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain et seuil de détection</translation>
     </message>
     <message>
         <source>Success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Taux de réussite</translation>
     </message>
     <message>
         <source>Movement time</source>
-        <translation type="unfinished"></translation>
+        <translation>Durée du mouvement</translation>
     </message>
     <message>
         <source>Peak speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse maximale</translation>
     </message>
     <message>
         <source>Smoothness (SPARC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fluidité (SPARC)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapport de longueur de trajet</translation>
     </message>
     <message>
         <source>Progress of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Progrès de %1</translation>
     </message>
     <message>
         <source>Gain (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain (dB)</translation>
     </message>
     <message>
         <source>JND (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>JND (dB)</translation>
     </message>
     <message>
         <source>Success (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Réussite (%)</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Durée du mouvement (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse maximale (m/s)</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les questionnaires, les échelles cliniques et le rapport PDF ne font pas partie de cette version. Les réponses enregistrées avec egoreach-cli sont conservées et apparaîtront ici.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::SessionPage</name>
     <message>
         <source>Trials of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Essais de la séance</translation>
     </message>
     <message>
         <source>Hand paths of the selected trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Trajets de la main de l’essai choisi</translation>
     </message>
     <message>
         <source>Session of %1 — %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Séance du %1 — %2, %3</translation>
     </message>
     <message>
         <source>No trial selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun essai choisi</translation>
     </message>
     <message>
         <source>Hand paths of trial %1 (side view)</source>
-        <translation type="unfinished"></translation>
+        <translation>Trajets de la main de l’essai %1 (vue de côté)</translation>
     </message>
     <message>
         <source>Real hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Main réelle</translation>
     </message>
     <message>
         <source>Displayed hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Main affichée</translation>
     </message>
     <message>
         <source>Horizontal distance from the start (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance horizontale depuis le départ (m)</translation>
     </message>
     <message>
         <source>Height (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hauteur (m)</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::TrialTableModel</name>
     <message>
         <source>reached</source>
-        <translation type="unfinished"></translation>
+        <translation>atteinte</translation>
     </message>
     <message>
         <source>missed</source>
-        <translation type="unfinished"></translation>
+        <translation>manquée</translation>
     </message>
     <message>
         <source>noticed</source>
-        <translation type="unfinished"></translation>
+        <translation>remarquée</translation>
     </message>
     <message>
         <source>unnoticed</source>
-        <translation type="unfinished"></translation>
+        <translation>non remarquée</translation>
     </message>
     <message>
         <source>Trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Essai</translation>
     </message>
     <message>
         <source>Outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Résultat</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Durée du mouvement (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse maximale (m/s)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapport de longueur de trajet</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
     <message>
         <source>Distortion</source>
-        <translation type="unfinished"></translation>
+        <translation>Distorsion</translation>
     </message>
 </context>
 </TS>

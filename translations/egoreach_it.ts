@@ -5,880 +5,881 @@
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dB (×%2)</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>sinistro</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>destro</translation>
     </message>
     <message>
         <source>both</source>
-        <translation type="unfinished"></translation>
+        <translation>entrambi</translation>
     </message>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>nessuno</translation>
     </message>
     <message>
         <source>left-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>mancino</translation>
     </message>
     <message>
         <source>right-handed</source>
-        <translation type="unfinished"></translation>
+        <translation>destrimano</translation>
     </message>
     <message>
         <source>ambidextrous</source>
-        <translation type="unfinished"></translation>
+        <translation>ambidestro</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>sconosciuto</translation>
     </message>
     <message>
         <source>female</source>
-        <translation type="unfinished"></translation>
+        <translation>femmina</translation>
     </message>
     <message>
         <source>male</source>
-        <translation type="unfinished"></translation>
+        <translation>maschio</translation>
     </message>
     <message>
         <source>other</source>
-        <translation type="unfinished"></translation>
+        <translation>altro</translation>
     </message>
     <message>
         <source>80 % of the JND (unnoticed help)</source>
-        <translation type="unfinished"></translation>
+        <translation>80 % della JND (aiuto non percepito)</translation>
     </message>
     <message>
         <source>performance-based</source>
-        <translation type="unfinished"></translation>
+        <translation>in base alla prestazione</translation>
     </message>
     <message>
         <source>fixed gain</source>
-        <translation type="unfinished"></translation>
+        <translation>guadagno fisso</translation>
     </message>
     <message>
         <source>administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>amministratore</translation>
     </message>
     <message>
         <source>therapist</source>
-        <translation type="unfinished"></translation>
+        <translation>terapista</translation>
     </message>
     <message>
         <source>patient kiosk</source>
-        <translation type="unfinished"></translation>
+        <translation>chiosco paziente</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>in corso</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>completata</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>interrotta dal terapista</translation>
     </message>
     <message>
         <source>interrupted</source>
-        <translation type="unfinished"></translation>
+        <translation>interrotta</translation>
     </message>
     <message>
         <source>Give the program a name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Date un nome al programma.</translation>
     </message>
     <message>
         <source>Choose at least one game.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scegliete almeno un gioco.</translation>
     </message>
     <message>
         <source>Between 1 and 21 sessions a week.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tra 1 e 21 sedute a settimana.</translation>
     </message>
     <message>
         <source>Between 1 and 1000 trials a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tra 1 e 1000 prove per seduta.</translation>
     </message>
     <message>
         <source>Choose a gain policy.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scegliete una politica di guadagno.</translation>
     </message>
     <message>
         <source>Between -20 and +20 dB.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tra -20 e +20 dB.</translation>
     </message>
     <message>
         <source>The lowest gain is a hindrance limit: 0 dB or below.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno minimo è un limite di ostacolo: 0 dB o meno.</translation>
     </message>
     <message>
         <source>The highest gain is an amplification limit: 0 dB or above.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno massimo è un limite di amplificazione: 0 dB o più.</translation>
     </message>
     <message>
         <source>The gain must lie within the safety limits (%1 to %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno deve restare entro i limiti di sicurezza (da %1 a %2).</translation>
     </message>
     <message>
         <source>This policy needs the patient&apos;s JND: calibrate the patient first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questa politica richiede la JND del paziente: calibrate prima il paziente.</translation>
     </message>
     <message>
         <source>The gain %1 is above the patient&apos;s JND (%2): the patient will probably notice the distortion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno %1 supera la JND del paziente (%2): il paziente noterà probabilmente la distorsione.</translation>
     </message>
     <message>
         <source>The highest gain allowed (%1) is above the patient&apos;s JND (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno massimo consentito (%1) supera la JND del paziente (%2).</translation>
     </message>
     <message>
         <source>The safety limits cut the policy&apos;s gain: it proposes %1, the limits allow at most %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>I limiti di sicurezza riducono il guadagno della politica: propone %1, i limiti consentono al massimo %2.</translation>
     </message>
     <message>
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
-        <translation type="unfinished"></translation>
+        <translation>I limiti di sicurezza lasciano un solo guadagno: una politica basata sulla prestazione non può adattarlo.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
     <message>
         <source>Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>Amministrazione</translation>
     </message>
     <message>
         <source>&amp;Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Account</translation>
     </message>
     <message>
         <source>Audit &amp;log</source>
-        <translation type="unfinished"></translation>
+        <translation>Registro di &amp;audit</translation>
     </message>
     <message>
         <source>&amp;Database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Database</translation>
     </message>
     <message>
         <source>Accounts</source>
-        <translation type="unfinished"></translation>
+        <translation>Account</translation>
     </message>
     <message>
         <source>&amp;Unlock the selected account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sblocca l’account selezionato</translation>
     </message>
     <message>
         <source>New account</source>
-        <translation type="unfinished"></translation>
+        <translation>Nuovo account</translation>
     </message>
     <message>
         <source>User &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome utente:</translation>
     </message>
     <message>
         <source>&amp;Full name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome &amp;completo:</translation>
     </message>
     <message>
         <source>&amp;Role:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ruolo:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>Kiosk&apos;s &amp;patient:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Paziente del chiosco:</translation>
     </message>
     <message>
         <source>&amp;Create the account</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Crea l’account</translation>
     </message>
     <message>
         <source>%1 is unlocked.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 è sbloccato.</translation>
     </message>
     <message>
         <source>Filter by user</source>
-        <translation type="unfinished"></translation>
+        <translation>Filtra per utente</translation>
     </message>
     <message>
         <source>Filter by patient number</source>
-        <translation type="unfinished"></translation>
+        <translation>Filtra per numero del paziente</translation>
     </message>
     <message>
         <source>Only between these &amp;dates</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo tra queste &amp;date</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>Dal</translation>
     </message>
     <message>
         <source>To (inclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>Al (incluso)</translation>
     </message>
     <message>
         <source>&amp;User:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Utente:</translation>
     </message>
     <message>
         <source>&amp;Patient number:</source>
-        <translation type="unfinished"></translation>
+        <translation>Numero del &amp;paziente:</translation>
     </message>
     <message>
         <source>From / to:</source>
-        <translation type="unfinished"></translation>
+        <translation>Dal / al:</translation>
     </message>
     <message>
         <source>Audit log</source>
-        <translation type="unfinished"></translation>
+        <translation>Registro di audit</translation>
     </message>
     <message>
         <source>&amp;Back up…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Backup…</translation>
     </message>
     <message>
         <source>&amp;Restore…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ripristina…</translation>
     </message>
     <message>
         <source>&amp;Check the database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Verifica il database</translation>
     </message>
     <message>
         <source>Database location (used at the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Posizione del database (usata al prossimo avvio)</translation>
     </message>
     <message>
         <source>SQLite file on this computer</source>
-        <translation type="unfinished"></translation>
+        <translation>File SQLite su questo computer</translation>
     </message>
     <message>
         <source>PostgreSQL server (several workstations)</source>
-        <translation type="unfinished"></translation>
+        <translation>Server PostgreSQL (più postazioni)</translation>
     </message>
     <message>
         <source>&amp;Kind:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tipo:</translation>
     </message>
     <message>
         <source>SQLite &amp;file:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;File SQLite:</translation>
     </message>
     <message>
         <source>PostgreSQL &amp;connection:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Connessione PostgreSQL:</translation>
     </message>
     <message>
         <source>&amp;Save the location</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Salva la posizione</translation>
     </message>
     <message>
         <source>Back up the database to</source>
-        <translation type="unfinished"></translation>
+        <translation>Salva il backup del database in</translation>
     </message>
     <message>
         <source>SQLite (*.sqlite)</source>
-        <translation type="unfinished"></translation>
+        <translation>SQLite (*.sqlite)</translation>
     </message>
     <message>
         <source>Backed up to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Backup salvato in %1.</translation>
     </message>
     <message>
         <source>Restore the database from</source>
-        <translation type="unfinished"></translation>
+        <translation>Ripristina il database da</translation>
     </message>
     <message>
         <source>Restore</source>
-        <translation type="unfinished"></translation>
+        <translation>Ripristina</translation>
     </message>
     <message>
         <source>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</source>
-        <translation type="unfinished"></translation>
+        <translation>Il contenuto del database sarà sostituito dal backup %1. Tutti dovranno accedere di nuovo. Continuare?</translation>
     </message>
     <message>
         <source>Restored from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ripristinato da %1.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome utente</translation>
     </message>
     <message>
         <source>Full name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome completo</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruolo</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Paziente</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>Stato</translation>
     </message>
     <message>
         <source>inactive</source>
-        <translation type="unfinished"></translation>
+        <translation>inattivo</translation>
     </message>
     <message>
         <source>locked</source>
-        <translation type="unfinished"></translation>
+        <translation>bloccato</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>attivo</translation>
     </message>
     <message>
         <source>(none: staff account)</source>
-        <translation type="unfinished"></translation>
+        <translation>(nessuno: account del personale)</translation>
     </message>
     <message>
         <source>Database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Database: %1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite un nome utente.</translation>
     </message>
     <message>
         <source>Enter the person&apos;s name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite il nome della persona.</translation>
     </message>
     <message>
         <source>Choose a role.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scegliete un ruolo.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>La password deve avere almeno %1 caratteri.</translation>
     </message>
     <message>
         <source>A kiosk account belongs to one patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un account chiosco appartiene a un paziente.</translation>
     </message>
     <message>
         <source>Only a kiosk account belongs to a patient.</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo un account chiosco appartiene a un paziente.</translation>
     </message>
     <message>
         <source>This user name is already taken.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questo nome utente è già in uso.</translation>
     </message>
     <message>
         <source>Account %1 created.</source>
-        <translation type="unfinished"></translation>
+        <translation>Account %1 creato.</translation>
     </message>
     <message>
         <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Salvato: il cruscotto aprirà questo database al prossimo avvio.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Backup del database in corso…</translation>
     </message>
     <message>
         <source>Restoring the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Ripristino del database in corso…</translation>
     </message>
     <message>
         <source>Checking the database…</source>
-        <translation type="unfinished"></translation>
+        <translation>Verifica del database in corso…</translation>
     </message>
     <message>
         <source>The database is intact (schema version %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il database è integro (versione dello schema %1).</translation>
     </message>
     <message>
         <source>The database has problems:</source>
-        <translation type="unfinished"></translation>
+        <translation>Il database ha dei problemi:</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
     <message>
         <source>When</source>
-        <translation type="unfinished"></translation>
+        <translation>Quando</translation>
     </message>
     <message>
         <source>Who</source>
-        <translation type="unfinished"></translation>
+        <translation>Chi</translation>
     </message>
     <message>
         <source>Action</source>
-        <translation type="unfinished"></translation>
+        <translation>Azione</translation>
     </message>
     <message>
         <source>Table</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabella</translation>
     </message>
     <message>
         <source>Row</source>
-        <translation type="unfinished"></translation>
+        <translation>Riga</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Paziente</translation>
     </message>
     <message>
         <source>Details</source>
-        <translation type="unfinished"></translation>
+        <translation>Dettagli</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
-        <translation type="unfinished"></translation>
+        <translation>Benvenuti in EgoReach</translation>
     </message>
     <message>
         <source>There is no clinical database yet. It will be created at:</source>
-        <translation type="unfinished"></translation>
+        <translation>Non esiste ancora un database clinico. Sarà creato qui:</translation>
     </message>
     <message>
         <source>A new clinic with its first administrator</source>
-        <translation type="unfinished"></translation>
+        <translation>Una nuova clinica con il suo primo amministratore</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome utente:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Repeat the password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ripetete la password:</translation>
     </message>
     <message>
         <source>&amp;Create the clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Crea la clinica</translation>
     </message>
     <message>
         <source>Or try the product first</source>
-        <translation type="unfinished"></translation>
+        <translation>Oppure provate prima il prodotto</translation>
     </message>
     <message>
         <source>The demonstration clinic has patients with simulated sessions.</source>
-        <translation type="unfinished"></translation>
+        <translation>La clinica dimostrativa ha pazienti con sedute simulate.</translation>
     </message>
     <message>
         <source>Open the &amp;demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Apri la clinica &amp;dimostrativa</translation>
     </message>
     <message>
         <source>Demonstration clinic</source>
-        <translation type="unfinished"></translation>
+        <translation>Clinica dimostrativa</translation>
     </message>
     <message>
         <source>Sign in with one of these accounts:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Accedete con uno di questi account:
+%1</translation>
     </message>
     <message>
         <source>Enter a user name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite un nome utente.</translation>
     </message>
     <message>
         <source>The password needs at least %1 characters.</source>
-        <translation type="unfinished"></translation>
+        <translation>La password deve avere almeno %1 caratteri.</translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le due password sono diverse.</translation>
     </message>
     <message>
         <source>Building the demonstration clinic…</source>
-        <translation type="unfinished"></translation>
+        <translation>Creazione della clinica dimostrativa…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::GameProcess</name>
     <message>
         <source>The game could not be started (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Non è stato possibile avviare il gioco (%1).</translation>
     </message>
     <message>
         <source>The game stopped unexpectedly (crashed or was killed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il gioco si è fermato inaspettatamente (arresto anomalo o forzato).</translation>
     </message>
     <message>
         <source>The game ended with an error (exit status %1): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Il gioco è terminato con un errore (stato di uscita %1): %2</translation>
     </message>
     <message>
         <source>no message</source>
-        <translation type="unfinished"></translation>
+        <translation>nessun messaggio</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
-        <translation type="unfinished"></translation>
+        <translation>Buongiorno! Gli esercizi di oggi</translation>
     </message>
     <message>
         <source>Nothing is prescribed for today. Please ask your therapist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Oggi non è prescritto nulla. Chiedete al vostro terapista.</translation>
     </message>
     <message>
         <source>Start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Inizia: %1</translation>
     </message>
     <message>
         <source>Well done, the session is over.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ben fatto, la seduta è finita.</translation>
     </message>
     <message>
         <source>The session is running…</source>
-        <translation type="unfinished"></translation>
+        <translation>La seduta è in corso…</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LockPage</name>
     <message>
         <source>The screen is locked</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo schermo è bloccato</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Password</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Unlock</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sblocca</translation>
     </message>
     <message>
         <source>S&amp;witch user</source>
-        <translation type="unfinished"></translation>
+        <translation>Ca&amp;mbia utente</translation>
     </message>
     <message>
         <source>Signed in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Utente collegato: %1</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::LoginDialog</name>
     <message>
         <source>This account is locked after too many wrong passwords. Try again later or ask an administrator to unlock it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questo account è bloccato dopo troppe password errate. Riprovate più tardi o chiedete a un amministratore di sbloccarlo.</translation>
     </message>
     <message>
         <source>Wrong user name or password.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome utente o password errati.</translation>
     </message>
     <message>
         <source>EgoReach — sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach — accesso</translation>
     </message>
     <message>
         <source>Sign in with your EgoReach account.</source>
-        <translation type="unfinished"></translation>
+        <translation>Accedete con il vostro account EgoReach.</translation>
     </message>
     <message>
         <source>User name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome utente</translation>
     </message>
     <message>
         <source>Password</source>
-        <translation type="unfinished"></translation>
+        <translation>Password</translation>
     </message>
     <message>
         <source>&amp;User name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome utente:</translation>
     </message>
     <message>
         <source>&amp;Password:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Password:</translation>
     </message>
     <message>
         <source>&amp;Sign in</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Accedi</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Esci</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::MainWindow</name>
     <message>
         <source>EgoReach dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Cruscotto EgoReach</translation>
     </message>
     <message>
         <source>Signed in as %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Accesso come %1 (%2)</translation>
     </message>
     <message>
         <source>&amp;Dashboard</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cruscotto</translation>
     </message>
     <message>
         <source>&amp;Lock the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Blocca lo schermo</translation>
     </message>
     <message>
         <source>&amp;Sign out</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Disconnetti</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Esci</translation>
     </message>
     <message>
         <source>&amp;Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pazienti</translation>
     </message>
     <message>
         <source>Patient &amp;list</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Elenco dei pazienti</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nuovo paziente…</translation>
     </message>
     <message>
         <source>&amp;Overview</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Panoramica</translation>
     </message>
     <message>
         <source>P&amp;rogram</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramma</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;gressi</translation>
     </message>
     <message>
         <source>&amp;Questionnaires and scales</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Questionari e scale</translation>
     </message>
     <message>
         <source>&amp;Administration</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Amministrazione</translation>
     </message>
     <message>
         <source>&amp;Accounts, audit log and database</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Account, registro di audit e database</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Impostazioni</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lingua</translation>
     </message>
     <message>
         <source>The system&apos;s language</source>
-        <translation type="unfinished"></translation>
+        <translation>La lingua del sistema</translation>
     </message>
     <message>
         <source>&amp;Idle time before locking…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Inattività prima del blocco…</translation>
     </message>
     <message>
         <source>Screen lock</source>
-        <translation type="unfinished"></translation>
+        <translation>Blocco dello schermo</translation>
     </message>
     <message>
         <source>Lock the screen after this many idle minutes (0: never):</source>
-        <translation type="unfinished"></translation>
+        <translation>Blocca lo schermo dopo questi minuti di inattività (0: mai):</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
     <message>
         <source>Edit patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Modifica il paziente</translation>
     </message>
     <message>
         <source>New patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Nuovo paziente</translation>
     </message>
     <message>
         <source>optional; identifying, shown only when asked for</source>
-        <translation type="unfinished"></translation>
+        <translation>facoltativo; identificativo, mostrato solo su richiesta</translation>
     </message>
     <message>
         <source>optional, e.g. 1956</source>
-        <translation type="unfinished"></translation>
+        <translation>facoltativo, ad es. 1956</translation>
     </message>
     <message>
         <source>optional, metres, e.g. 1.72</source>
-        <translation type="unfinished"></translation>
+        <translation>facoltativo, in metri, ad es. 1,72</translation>
     </message>
     <message>
         <source>&amp;Pseudonym:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pseudonimo:</translation>
     </message>
     <message>
         <source>Full &amp;name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome completo:</translation>
     </message>
     <message>
         <source>&amp;Year of birth:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Anno di nascita:</translation>
     </message>
     <message>
         <source>Se&amp;x:</source>
-        <translation type="unfinished"></translation>
+        <translation>Se&amp;sso:</translation>
     </message>
     <message>
         <source>&amp;Handedness:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Lateralità:</translation>
     </message>
     <message>
         <source>&amp;Affected side:</source>
-        <translation type="unfinished"></translation>
+        <translation>Lato &amp;colpito:</translation>
     </message>
     <message>
         <source>H&amp;eight (m):</source>
-        <translation type="unfinished"></translation>
+        <translation>Al&amp;tezza (m):</translation>
     </message>
     <message>
         <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&amp;ote:</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Salva</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulla</translation>
     </message>
     <message>
         <source>Enter a pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite uno pseudonimo.</translation>
     </message>
     <message>
         <source>Enter a year between %1 and %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite un anno tra %1 e %2.</translation>
     </message>
     <message>
         <source>Another patient already has this pseudonym.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un altro paziente ha già questo pseudonimo.</translation>
     </message>
     <message>
         <source>A pseudonym has at most %1 characters (an accented letter counts as two).</source>
-        <translation type="unfinished"></translation>
+        <translation>Uno pseudonimo ha al massimo %1 caratteri (una lettera accentata conta due).</translation>
     </message>
     <message>
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inserite l’altezza in piedi in metri, più di %1 e meno di %2.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
     <message>
         <source>never</source>
-        <translation type="unfinished"></translation>
+        <translation>mai</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonimo</translation>
     </message>
     <message>
         <source>Affected side</source>
-        <translation type="unfinished"></translation>
+        <translation>Lato colpito</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Sedute</translation>
     </message>
     <message>
         <source>Last session</source>
-        <translation type="unfinished"></translation>
+        <translation>Ultima seduta</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListPage</name>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cerca:</translation>
     </message>
     <message>
         <source>Pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonimo</translation>
     </message>
     <message>
         <source>Search patients by pseudonym</source>
-        <translation type="unfinished"></translation>
+        <translation>Cerca i pazienti per pseudonimo</translation>
     </message>
     <message>
         <source>&amp;New patient…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nuovo paziente…</translation>
     </message>
     <message>
         <source>&amp;Open</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Apri</translation>
     </message>
     <message>
         <source>Patients</source>
-        <translation type="unfinished"></translation>
+        <translation>Pazienti</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::PatientPage</name>
     <message>
         <source>&amp;Edit…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Modifica…</translation>
     </message>
     <message>
         <source>P&amp;rogram…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;rogramma…</translation>
     </message>
     <message>
         <source>Pro&amp;gress</source>
-        <translation type="unfinished"></translation>
+        <translation>Pro&amp;gressi</translation>
     </message>
     <message>
         <source>Active program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programma attivo</translation>
     </message>
     <message>
         <source>Detection threshold (JND)</source>
-        <translation type="unfinished"></translation>
+        <translation>Soglia di rilevamento (JND)</translation>
     </message>
     <message>
         <source>Next session&apos;s gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno della prossima seduta</translation>
     </message>
     <message>
         <source>Last sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Ultime sedute</translation>
     </message>
     <message>
         <source>born %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nato/a nel %1</translation>
     </message>
     <message>
         <source>affected side: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>lato colpito: %1</translation>
     </message>
     <message>
         <source>height %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>altezza %1 m</translation>
     </message>
     <message>
         <source>%1
@@ -886,284 +887,290 @@ Games: %2
 %3 sessions a week, %4 trials each
 Policy: %5
 Safety limits: %6 to %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+Giochi: %2
+%3 sedute a settimana, %4 prove ciascuna
+Politica: %5
+Limiti di sicurezza: da %6 a %7</translation>
     </message>
     <message>
         <source>No program prescribed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nessun programma prescritto.</translation>
     </message>
     <message>
         <source>below %1 (noticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>sotto %1 (notato a ogni livello presentato)</translation>
     </message>
     <message>
         <source>above %1 (unnoticed at every level presented)</source>
-        <translation type="unfinished"></translation>
+        <translation>sopra %1 (non notato a nessun livello presentato)</translation>
     </message>
     <message>
         <source>Amplification: %1
 Hindrance: not measured
 Calibrated %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplificazione: %1
+Ostacolo: non misurato
+Calibrato il %2</translation>
     </message>
     <message>
         <source>Not calibrated yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non ancora calibrato.</translation>
     </message>
     <message>
         <source>Unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Sconosciuto</translation>
     </message>
     <message>
         <source>No gain can be chosen yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Non si può ancora scegliere un guadagno</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Inizio</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished"></translation>
+        <translation>Gioco</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Stato</translation>
     </message>
     <message>
         <source>Trials</source>
-        <translation type="unfinished"></translation>
+        <translation>Prove</translation>
     </message>
     <message>
         <source>Success</source>
-        <translation type="unfinished"></translation>
+        <translation>Successo</translation>
     </message>
     <message>
         <source>Mean gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno medio</translation>
     </message>
     <message>
         <source>80 % of the amplification JND (%1) gives %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>L’80 % della JND di amplificazione (%1) dà %2.</translation>
     </message>
     <message>
         <source>Performance-based: the first session starts at %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>In base alla prestazione: la prima seduta inizia a %1.</translation>
     </message>
     <message>
         <source>Performance-based: after %1 successes in %2 trials at %3, the policy proposes %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>In base alla prestazione: dopo %1 successi in %2 prove a %3, la politica propone %4.</translation>
     </message>
     <message>
         <source>The program&apos;s fixed gain: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il guadagno fisso del programma: %1.</translation>
     </message>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>I limiti di sicurezza (da %1 a %2, al massimo %3 di variazione dall’ultima seduta) lo portano a %4.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
     <message>
         <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nome:</translation>
     </message>
     <message>
         <source>&amp;Games:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Giochi:</translation>
     </message>
     <message>
         <source>Sessions a &amp;week:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sedute a &amp;settimana:</translation>
     </message>
     <message>
         <source>&amp;Trials a session:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Prove per seduta:</translation>
     </message>
     <message>
         <source>Gain &amp;policy:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Politica di guadagno:</translation>
     </message>
     <message>
         <source>Ga&amp;in (fixed, or the first session):</source>
-        <translation type="unfinished"></translation>
+        <translation>Guada&amp;gno (fisso, o della prima seduta):</translation>
     </message>
     <message>
         <source>&amp;Lowest gain (hindrance limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno &amp;minimo (limite di ostacolo):</translation>
     </message>
     <message>
         <source>&amp;Highest gain (amplification limit):</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno mass&amp;imo (limite di amplificazione):</translation>
     </message>
     <message>
         <source>&amp;Save the program</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Salva il programma</translation>
     </message>
     <message>
         <source>Program of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Programma di %1</translation>
     </message>
     <message>
         <source>Reaching program</source>
-        <translation type="unfinished"></translation>
+        <translation>Programma di raggiungimento</translation>
     </message>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
-        <translation type="unfinished"></translation>
+        <translation>Salvato: ora è il programma attivo del paziente.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::ProgressPage</name>
     <message>
         <source>Gain and detection threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno e soglia di rilevamento</translation>
     </message>
     <message>
         <source>Success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Tasso di successo</translation>
     </message>
     <message>
         <source>Movement time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo di movimento</translation>
     </message>
     <message>
         <source>Peak speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocità di picco</translation>
     </message>
     <message>
         <source>Smoothness (SPARC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fluidità (SPARC)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapporto di lunghezza del percorso</translation>
     </message>
     <message>
         <source>Progress of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Progressi di %1</translation>
     </message>
     <message>
         <source>Gain (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno (dB)</translation>
     </message>
     <message>
         <source>JND (dB)</source>
-        <translation type="unfinished"></translation>
+        <translation>JND (dB)</translation>
     </message>
     <message>
         <source>Success (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Successo (%)</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo di movimento (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocità di picco (m/s)</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Questionari, scale cliniche e il rapporto PDF non fanno parte di questa versione. Le risposte registrate con egoreach-cli sono conservate e appariranno qui.</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::SessionPage</name>
     <message>
         <source>Trials of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Prove della seduta</translation>
     </message>
     <message>
         <source>Hand paths of the selected trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Percorsi della mano della prova selezionata</translation>
     </message>
     <message>
         <source>Session of %1 — %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Seduta del %1 — %2, %3</translation>
     </message>
     <message>
         <source>No trial selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Nessuna prova selezionata</translation>
     </message>
     <message>
         <source>Hand paths of trial %1 (side view)</source>
-        <translation type="unfinished"></translation>
+        <translation>Percorsi della mano della prova %1 (vista laterale)</translation>
     </message>
     <message>
         <source>Real hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Mano reale</translation>
     </message>
     <message>
         <source>Displayed hand</source>
-        <translation type="unfinished"></translation>
+        <translation>Mano mostrata</translation>
     </message>
     <message>
         <source>Horizontal distance from the start (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Distanza orizzontale dalla partenza (m)</translation>
     </message>
     <message>
         <source>Height (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Altezza (m)</translation>
     </message>
 </context>
 <context>
     <name>egoreach::ui::TrialTableModel</name>
     <message>
         <source>reached</source>
-        <translation type="unfinished"></translation>
+        <translation>raggiunto</translation>
     </message>
     <message>
         <source>missed</source>
-        <translation type="unfinished"></translation>
+        <translation>mancato</translation>
     </message>
     <message>
         <source>noticed</source>
-        <translation type="unfinished"></translation>
+        <translation>notata</translation>
     </message>
     <message>
         <source>unnoticed</source>
-        <translation type="unfinished"></translation>
+        <translation>non notata</translation>
     </message>
     <message>
         <source>Trial</source>
-        <translation type="unfinished"></translation>
+        <translation>Prova</translation>
     </message>
     <message>
         <source>Outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Esito</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished"></translation>
+        <translation>Guadagno</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo di movimento (s)</translation>
     </message>
     <message>
         <source>Peak speed (m/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocità di picco (m/s)</translation>
     </message>
     <message>
         <source>Path length ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapporto di lunghezza del percorso</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>SPARC</translation>
     </message>
     <message>
         <source>Distortion</source>
-        <translation type="unfinished"></translation>
+        <translation>Distorsione</translation>
     </message>
 </context>
 </TS>

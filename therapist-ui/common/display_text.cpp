@@ -11,7 +11,7 @@ namespace egoreach::ui {
 namespace {
 
 QString tr(const char* text) {
-  return QCoreApplication::translate("egoreach::ui::DisplayText", text);
+  return QCoreApplication::translate("egoreach::ui", text);
 }
 
 }  // namespace

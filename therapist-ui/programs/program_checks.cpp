@@ -13,7 +13,7 @@ namespace egoreach::ui {
 namespace {
 
 QString tr(const char* text) {
-  return QCoreApplication::translate("egoreach::ui::ProgramChecks", text);
+  return QCoreApplication::translate("egoreach::ui", text);
 }
 
 bool in_range(double value_db) {
