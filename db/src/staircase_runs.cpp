@@ -119,6 +119,8 @@ Result<std::vector<StaircaseRun>> StaircaseRunRepository::list_for_patient(
     run.data.jnd_censoring = detail::read_censoring(r.value(8));
     out.push_back(std::move(run));
   }
+  if (Status read = detail::rows_read(db_, q.value(), "table staircase_runs: list"); !read)
+    return make_error(read.error());
   return out;
 }
 

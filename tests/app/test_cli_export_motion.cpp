@@ -280,10 +280,11 @@ void TestCliExportMotion::errors_name_the_trial_and_write_nothing() {
   }
   r = export_motion(damaged, QString::number(with_motion_));
   QCOMPARE(r.code, 1);
-  QVERIFY2(r.err.contains(QStringLiteral("the motion recording of trial %1 of %2 is damaged")
-                              .arg(with_motion_)
-                              .arg(damaged)),
-           qPrintable(r.err));
+  // The row checksum finds the change before the recording is decoded: the error names the
+  // file, the row and its trial.
+  QVERIFY2(r.err.contains(damaged), qPrintable(r.err));
+  QVERIFY2(r.err.contains(QStringLiteral("table motion_recordings")), qPrintable(r.err));
+  QVERIFY2(r.err.contains(QStringLiteral("(trial %1,").arg(with_motion_)), qPrintable(r.err));
   QVERIFY2(r.err.contains(QStringLiteral("checksum")), qPrintable(r.err));
 
   // Usage errors.
