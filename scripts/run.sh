@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sets everything up on a fresh Debian 12 machine and runs the product: installs missing
 # packages, builds with Ninja, then starts the therapist dashboard on the database in the
-# user's data folder. Without a display (or while the dashboard is not part of the build)
-# it says so and shows the command-line tool instead.
+# user's data folder, filled with the demonstration clinic on the first run. Without a
+# display it says so and shows what to run instead.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${EGOREACH_BUILD_DIR:-$root/build}"
@@ -11,15 +11,23 @@ build="${EGOREACH_BUILD_DIR:-$root/build}"
 cmake -S "$root" -B "$build" -G Ninja
 cmake --build "$build"
 
-if [ -x "$build/bin/egoreach" ] && [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-  exec "$build/bin/egoreach" "$@"
+# The file the dashboard and egoreach-cli open by default (db::default_database_path).
+database="${EGOREACH_DB:-${XDG_DATA_HOME:-$HOME/.local/share}/EgoReach/egoreach.sqlite}"
+if [ ! -e "$database" ]; then
+  echo "First run: creating the demonstration clinic in $database"
+  EGOREACH_DB="$database" "$build/bin/egoreach-cli" demo
 fi
-if [ -x "$build/bin/egoreach" ]; then
-  echo "No display found: the dashboard needs one. Try '$build/bin/egoreach-cli demo' instead."
-else
-  echo "This build has no dashboard yet; the motion engine and the command line are ready:"
+
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  exec "$build/bin/egoreach" --db "$database" "$@"
 fi
-"$build/bin/egoreach-cli" --help
+cat <<MSG
+No display found: the dashboard is a desktop application and needs one (run this script
+in a desktop session, or over 'ssh -X'). Meanwhile:
+  $build/bin/egoreach-cli patients list --db "$database"
+  xvfb-run -a $build/bin/egoreach --db "$database" --screenshot patients.png --page patients
+  scripts/screenshots.sh    # renders every main screen into docs/screenshots/
+MSG
 mocap="$root/../shared/mocap/source_animation-boca.bvh"
 if [ -f "$mocap" ]; then
   echo

@@ -7,7 +7,9 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
 set(EGOREACH_THERAPIST_UI_SOURCES
   common/form_errors.cpp
   common/game_process.cpp
+  common/labels.cpp
   common/display_text.cpp
+  calibration/calibration_page.cpp
   login/login_dialog.cpp
   login/first_run_dialog.cpp
   login/idle_lock.cpp

@@ -7,6 +7,7 @@
 #include <QStatusBar>
 
 #include "admin/admin_page.h"
+#include "calibration/calibration_page.h"
 #include "common/display_text.h"
 #include "common/game_process.h"
 #include "egoreach/db/patients.h"
@@ -58,12 +59,13 @@ MainWindow::~MainWindow() = default;
 void MainWindow::build_staff_pages(db::PasswordCost cost) {
   patients_ = new PatientListPage(context_);
   patient_ = new PatientPage(context_);
+  calibration_ = new CalibrationPage(context_);
   program_ = new ProgramPage(context_, GameProcess::list_games(context_.play_executable));
   progress_ = new ProgressPage(context_);
   session_ = new SessionPage(context_);
   questionnaires_ = new QuestionnairesPage;
-  for (QWidget* page : std::initializer_list<QWidget*>{patients_, patient_, program_, progress_,
-                                                       session_, questionnaires_})
+  for (QWidget* page : std::initializer_list<QWidget*>{patients_, patient_, calibration_, program_,
+                                                       progress_, session_, questionnaires_})
     stack_->addWidget(page);
   if (context_.principal.role == db::Role::kAdministrator) {
     admin_ = new AdminPage(context_, cost);
@@ -73,6 +75,14 @@ void MainWindow::build_staff_pages(db::PasswordCost cost) {
   connect(patients_, &PatientListPage::patient_opened, this, &MainWindow::open_patient);
   connect(patients_, &PatientListPage::new_patient_requested, this, &MainWindow::new_patient);
   connect(patient_, &PatientPage::edit_requested, this, &MainWindow::edit_patient);
+  connect(patient_, &PatientPage::calibration_requested, this, [this](std::int64_t id) {
+    calibration_->show_patient(id);
+    show_widget(calibration_);
+  });
+  connect(calibration_, &CalibrationPage::finished, this, [this] {
+    if (current_patient_ != 0)
+      patient_->show_patient(current_patient_);
+  });
   connect(patient_, &PatientPage::program_requested, this, [this](std::int64_t id) {
     program_->show_patient(id);
     show_widget(program_);
@@ -102,6 +112,7 @@ void MainWindow::build_menus() {
   QAction* create = patients->addAction(tr("&New patient…"), this, &MainWindow::new_patient);
   create->setShortcut(QKeySequence::New);
   patients->addAction(tr("&Overview"), this, [this] { show_page("patient"); });
+  patients->addAction(tr("&Calibration"), this, [this] { show_page("calibration"); });
   patients->addAction(tr("P&rogram"), this, [this] { show_page("program"); });
   patients->addAction(tr("Pro&gress"), this, [this] { show_page("progress"); });
   patients->addAction(tr("&Questionnaires and scales"), this,
@@ -187,6 +198,11 @@ bool MainWindow::show_page(const QString& name) {
     open_patient(current_patient_);
     return true;
   }
+  if (name == QStringLiteral("calibration")) {
+    calibration_->show_patient(current_patient_);
+    show_widget(calibration_);
+    return true;
+  }
   if (name == QStringLiteral("program")) {
     program_->show_patient(current_patient_);
     show_widget(program_);
@@ -214,6 +230,8 @@ QString MainWindow::current_page() const {
     return QStringLiteral("patients");
   if (page == patient_)
     return QStringLiteral("patient");
+  if (page == calibration_)
+    return QStringLiteral("calibration");
   if (page == program_)
     return QStringLiteral("program");
   if (page == progress_)

@@ -17,6 +17,7 @@ class QActionGroup;
 namespace egoreach::ui {
 
 class AdminPage;
+class CalibrationPage;
 class IdleLock;
 class KioskPage;
 class LockPage;
@@ -34,8 +35,8 @@ class MainWindow : public QMainWindow {
   MainWindow(DashboardContext context, db::PasswordCost cost, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Pages by name (SPEC section 8): patients, patient, program, progress, session,
-  // questionnaires, admin. A patient page shows the current patient (the first one when
+  // Pages by name (SPEC section 8): patients, patient, calibration, program, progress,
+  // session, questionnaires, admin. A patient page shows the current patient (the first one when
   // none was opened); false when the page does not exist for this user.
   bool show_page(const QString& name);
   QString current_page() const;
@@ -49,6 +50,7 @@ class MainWindow : public QMainWindow {
   const DashboardContext& context() const { return context_; }
   PatientListPage* patient_list() const { return patients_; }
   PatientPage* patient_page() const { return patient_; }
+  CalibrationPage* calibration_page() const { return calibration_; }
   ProgramPage* program_page() const { return program_; }
   ProgressPage* progress_page() const { return progress_; }
   SessionPage* session_page() const { return session_; }
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
   QWidget* before_lock_ = nullptr;
   PatientListPage* patients_ = nullptr;
   PatientPage* patient_ = nullptr;
+  CalibrationPage* calibration_ = nullptr;
   ProgramPage* program_ = nullptr;
   ProgressPage* progress_ = nullptr;
   SessionPage* session_ = nullptr;

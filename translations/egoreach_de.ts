@@ -307,10 +307,6 @@
         <translation>Der Inhalt der Datenbank wird durch die Sicherung %1 ersetzt. Alle müssen sich neu anmelden. Fortfahren?</translation>
     </message>
     <message>
-        <source>Restored from %1.</source>
-        <translation>Wiederhergestellt aus %1.</translation>
-    </message>
-    <message>
         <source>User name</source>
         <translation>Benutzername</translation>
     </message>
@@ -406,6 +402,14 @@
         <source>The database has problems:</source>
         <translation>Die Datenbank hat Probleme:</translation>
     </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Wiederhergestellt aus %1. Die ersetzte Datenbank ist als %2 aufbewahrt.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(nichts aufzubewahren)</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
@@ -436,6 +440,81 @@
     <message>
         <source>Details</source>
         <translation>Details</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::CalibrationPage</name>
+    <message>
+        <source>%1: no answers</source>
+        <translation>%1: keine Antworten</translation>
+    </message>
+    <message>
+        <source>%1: below %2 (%3 answers; every level presented was noticed)</source>
+        <translation>%1: unter %2 (%3 Antworten; jede gezeigte Stufe wurde bemerkt)</translation>
+    </message>
+    <message>
+        <source>%1: above %2 (%3 answers; no level presented was noticed)</source>
+        <translation>%1: über %2 (%3 Antworten; keine gezeigte Stufe wurde bemerkt)</translation>
+    </message>
+    <message>
+        <source>%1: %2 ± %3 dB (%4 answers)</source>
+        <translation>%1: %2 ± %3 dB (%4 Antworten)</translation>
+    </message>
+    <message>
+        <source>&amp;Start a demonstration calibration (simulated patient)</source>
+        <translation>Demonstrations&amp;kalibrierung starten (simulierter Patient)</translation>
+    </message>
+    <message>
+        <source>Output of the calibration game</source>
+        <translation>Ausgabe des Kalibrierungsspiels</translation>
+    </message>
+    <message>
+        <source>Answers and fitted psychometric curves</source>
+        <translation>Antworten und angepasste psychometrische Kurven</translation>
+    </message>
+    <message>
+        <source>Calibration of %1</source>
+        <translation>Kalibrierung von %1</translation>
+    </message>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>Noch keine Kalibrierung.</translation>
+    </message>
+    <message>
+        <source>Calibrated %1. JND fitted on every answer:
+%2
+%3</source>
+        <translation>Kalibriert am %1. JND aus allen Antworten angepasst:
+%2
+%3</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Hemmung</translation>
+    </message>
+    <message>
+        <source>Share of answers “I noticed a distortion”</source>
+        <translation>Anteil der Antworten „Ich habe eine Verzerrung bemerkt“</translation>
+    </message>
+    <message>
+        <source>Distortion |gain| (dB)</source>
+        <translation>Verzerrung |Verstärkung| (dB)</translation>
+    </message>
+    <message>
+        <source>P(noticed)</source>
+        <translation>P(bemerkt)</translation>
+    </message>
+    <message>
+        <source>%1 answers</source>
+        <translation>Antworten: %1</translation>
+    </message>
+    <message>
+        <source>%1 fit</source>
+        <translation>Anpassung: %1</translation>
     </message>
 </context>
 <context>
@@ -705,6 +784,10 @@
         <source>Lock the screen after this many idle minutes (0: never):</source>
         <translation>Bildschirm nach so vielen Minuten ohne Eingabe sperren (0: nie):</translation>
     </message>
+    <message>
+        <source>&amp;Calibration</source>
+        <translation>&amp;Kalibrierung</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
@@ -968,6 +1051,10 @@ Kalibriert am %2</translation>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
         <translation>Die Sicherheitsgrenzen (%1 bis %2, höchstens %3 Änderung seit der letzten Sitzung) setzen sie auf %4.</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation>&amp;Kalibrierung…</translation>
     </message>
 </context>
 <context>

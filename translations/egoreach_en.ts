@@ -307,10 +307,6 @@
         <translation>The database&apos;s content will be replaced by the backup %1. Everyone must sign in again. Continue?</translation>
     </message>
     <message>
-        <source>Restored from %1.</source>
-        <translation>Restored from %1.</translation>
-    </message>
-    <message>
         <source>User name</source>
         <translation>User name</translation>
     </message>
@@ -406,6 +402,14 @@
         <source>The database has problems:</source>
         <translation>The database has problems:</translation>
     </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Restored from %1. The replaced database is kept as %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(nothing to keep)</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
@@ -436,6 +440,81 @@
     <message>
         <source>Details</source>
         <translation>Details</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::CalibrationPage</name>
+    <message>
+        <source>%1: no answers</source>
+        <translation>%1: no answers</translation>
+    </message>
+    <message>
+        <source>%1: below %2 (%3 answers; every level presented was noticed)</source>
+        <translation>%1: below %2 (%3 answers; every level presented was noticed)</translation>
+    </message>
+    <message>
+        <source>%1: above %2 (%3 answers; no level presented was noticed)</source>
+        <translation>%1: above %2 (%3 answers; no level presented was noticed)</translation>
+    </message>
+    <message>
+        <source>%1: %2 ± %3 dB (%4 answers)</source>
+        <translation>%1: %2 ± %3 dB (%4 answers)</translation>
+    </message>
+    <message>
+        <source>&amp;Start a demonstration calibration (simulated patient)</source>
+        <translation>&amp;Start a demonstration calibration (simulated patient)</translation>
+    </message>
+    <message>
+        <source>Output of the calibration game</source>
+        <translation>Output of the calibration game</translation>
+    </message>
+    <message>
+        <source>Answers and fitted psychometric curves</source>
+        <translation>Answers and fitted psychometric curves</translation>
+    </message>
+    <message>
+        <source>Calibration of %1</source>
+        <translation>Calibration of %1</translation>
+    </message>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>No calibration yet.</translation>
+    </message>
+    <message>
+        <source>Calibrated %1. JND fitted on every answer:
+%2
+%3</source>
+        <translation>Calibrated %1. JND fitted on every answer:
+%2
+%3</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Amplification</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Hindrance</translation>
+    </message>
+    <message>
+        <source>Share of answers “I noticed a distortion”</source>
+        <translation>Share of answers “I noticed a distortion”</translation>
+    </message>
+    <message>
+        <source>Distortion |gain| (dB)</source>
+        <translation>Distortion |gain| (dB)</translation>
+    </message>
+    <message>
+        <source>P(noticed)</source>
+        <translation>P(noticed)</translation>
+    </message>
+    <message>
+        <source>%1 answers</source>
+        <translation>%1 answers</translation>
+    </message>
+    <message>
+        <source>%1 fit</source>
+        <translation>%1 fit</translation>
     </message>
 </context>
 <context>
@@ -705,6 +784,10 @@
         <source>Lock the screen after this many idle minutes (0: never):</source>
         <translation>Lock the screen after this many idle minutes (0: never):</translation>
     </message>
+    <message>
+        <source>&amp;Calibration</source>
+        <translation>&amp;Calibration</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
@@ -968,6 +1051,10 @@ Calibrated %2</translation>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
         <translation>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation>&amp;Calibration…</translation>
     </message>
 </context>
 <context>

@@ -307,10 +307,6 @@
         <translation>Le contenu de la base sera remplacé par la sauvegarde %1. Chacun devra se reconnecter. Continuer ?</translation>
     </message>
     <message>
-        <source>Restored from %1.</source>
-        <translation>Restauré depuis %1.</translation>
-    </message>
-    <message>
         <source>User name</source>
         <translation>Nom d’utilisateur</translation>
     </message>
@@ -406,6 +402,14 @@
         <source>The database has problems:</source>
         <translation>La base a des problèmes :</translation>
     </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Restauré depuis %1. La base remplacée est conservée dans %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(rien à conserver)</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
@@ -436,6 +440,81 @@
     <message>
         <source>Details</source>
         <translation>Détails</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::CalibrationPage</name>
+    <message>
+        <source>%1: no answers</source>
+        <translation>%1 : aucune réponse</translation>
+    </message>
+    <message>
+        <source>%1: below %2 (%3 answers; every level presented was noticed)</source>
+        <translation>%1 : sous %2 (%3 réponses ; chaque niveau présenté a été remarqué)</translation>
+    </message>
+    <message>
+        <source>%1: above %2 (%3 answers; no level presented was noticed)</source>
+        <translation>%1 : au-dessus de %2 (%3 réponses ; aucun niveau présenté n’a été remarqué)</translation>
+    </message>
+    <message>
+        <source>%1: %2 ± %3 dB (%4 answers)</source>
+        <translation>%1 : %2 ± %3 dB (%4 réponses)</translation>
+    </message>
+    <message>
+        <source>&amp;Start a demonstration calibration (simulated patient)</source>
+        <translation>&amp;Lancer une calibration de démonstration (patient simulé)</translation>
+    </message>
+    <message>
+        <source>Output of the calibration game</source>
+        <translation>Sortie du jeu de calibration</translation>
+    </message>
+    <message>
+        <source>Answers and fitted psychometric curves</source>
+        <translation>Réponses et courbes psychométriques ajustées</translation>
+    </message>
+    <message>
+        <source>Calibration of %1</source>
+        <translation>Calibration de %1</translation>
+    </message>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>Pas encore de calibration.</translation>
+    </message>
+    <message>
+        <source>Calibrated %1. JND fitted on every answer:
+%2
+%3</source>
+        <translation>Calibré le %1. JND ajusté sur toutes les réponses :
+%2
+%3</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Amplification</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Freinage</translation>
+    </message>
+    <message>
+        <source>Share of answers “I noticed a distortion”</source>
+        <translation>Part des réponses « J’ai remarqué une distorsion »</translation>
+    </message>
+    <message>
+        <source>Distortion |gain| (dB)</source>
+        <translation>Distorsion |gain| (dB)</translation>
+    </message>
+    <message>
+        <source>P(noticed)</source>
+        <translation>P(remarquée)</translation>
+    </message>
+    <message>
+        <source>%1 answers</source>
+        <translation>Réponses : %1</translation>
+    </message>
+    <message>
+        <source>%1 fit</source>
+        <translation>Ajustement : %1</translation>
     </message>
 </context>
 <context>
@@ -705,6 +784,10 @@
         <source>Lock the screen after this many idle minutes (0: never):</source>
         <translation>Verrouiller l’écran après ce nombre de minutes d’inactivité (0 : jamais) :</translation>
     </message>
+    <message>
+        <source>&amp;Calibration</source>
+        <translation>&amp;Calibration</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
@@ -968,6 +1051,10 @@ Calibré le %2</translation>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
         <translation>Les limites de sécurité (%1 à %2, au plus %3 de changement depuis la dernière séance) le ramènent à %4.</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation>&amp;Calibration…</translation>
     </message>
 </context>
 <context>

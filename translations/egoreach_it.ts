@@ -307,10 +307,6 @@
         <translation>Il contenuto del database sarà sostituito dal backup %1. Tutti dovranno accedere di nuovo. Continuare?</translation>
     </message>
     <message>
-        <source>Restored from %1.</source>
-        <translation>Ripristinato da %1.</translation>
-    </message>
-    <message>
         <source>User name</source>
         <translation>Nome utente</translation>
     </message>
@@ -406,6 +402,14 @@
         <source>The database has problems:</source>
         <translation>Il database ha dei problemi:</translation>
     </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Ripristinato da %1. Il database sostituito è conservato come %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(niente da conservare)</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AuditLogModel</name>
@@ -436,6 +440,81 @@
     <message>
         <source>Details</source>
         <translation>Dettagli</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::CalibrationPage</name>
+    <message>
+        <source>%1: no answers</source>
+        <translation>%1: nessuna risposta</translation>
+    </message>
+    <message>
+        <source>%1: below %2 (%3 answers; every level presented was noticed)</source>
+        <translation>%1: sotto %2 (%3 risposte; ogni livello presentato è stato notato)</translation>
+    </message>
+    <message>
+        <source>%1: above %2 (%3 answers; no level presented was noticed)</source>
+        <translation>%1: sopra %2 (%3 risposte; nessun livello presentato è stato notato)</translation>
+    </message>
+    <message>
+        <source>%1: %2 ± %3 dB (%4 answers)</source>
+        <translation>%1: %2 ± %3 dB (%4 risposte)</translation>
+    </message>
+    <message>
+        <source>&amp;Start a demonstration calibration (simulated patient)</source>
+        <translation>&amp;Avvia una calibrazione dimostrativa (paziente simulato)</translation>
+    </message>
+    <message>
+        <source>Output of the calibration game</source>
+        <translation>Output del gioco di calibrazione</translation>
+    </message>
+    <message>
+        <source>Answers and fitted psychometric curves</source>
+        <translation>Risposte e curve psicometriche adattate</translation>
+    </message>
+    <message>
+        <source>Calibration of %1</source>
+        <translation>Calibrazione di %1</translation>
+    </message>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>Nessuna calibrazione finora.</translation>
+    </message>
+    <message>
+        <source>Calibrated %1. JND fitted on every answer:
+%2
+%3</source>
+        <translation>Calibrato il %1. JND adattata su tutte le risposte:
+%2
+%3</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Amplificazione</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Ostacolo</translation>
+    </message>
+    <message>
+        <source>Share of answers “I noticed a distortion”</source>
+        <translation>Quota di risposte «Ho notato una distorsione»</translation>
+    </message>
+    <message>
+        <source>Distortion |gain| (dB)</source>
+        <translation>Distorsione |guadagno| (dB)</translation>
+    </message>
+    <message>
+        <source>P(noticed)</source>
+        <translation>P(notata)</translation>
+    </message>
+    <message>
+        <source>%1 answers</source>
+        <translation>Risposte: %1</translation>
+    </message>
+    <message>
+        <source>%1 fit</source>
+        <translation>Adattamento: %1</translation>
     </message>
 </context>
 <context>
@@ -705,6 +784,10 @@
         <source>Lock the screen after this many idle minutes (0: never):</source>
         <translation>Blocca lo schermo dopo questi minuti di inattività (0: mai):</translation>
     </message>
+    <message>
+        <source>&amp;Calibration</source>
+        <translation>&amp;Calibrazione</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientForm</name>
@@ -968,6 +1051,10 @@ Calibrato il %2</translation>
     <message>
         <source>The safety limits (%1 to %2, at most %3 of change from the last session) bring it to %4.</source>
         <translation>I limiti di sicurezza (da %1 a %2, al massimo %3 di variazione dall’ultima seduta) lo portano a %4.</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration…</source>
+        <translation>&amp;Calibrazione…</translation>
     </message>
 </context>
 <context>

@@ -82,15 +82,16 @@ int screenshot(const db::DatabaseLocation& location, const QString& file, const 
                     .arg(ui::qs(location.describe()), ui::qs(std::string(db::role_name(role)))));
   ui::MainWindow window({&database.value(), *who, play}, db::PasswordCost::interactive());
   if (!window.show_page(page))
-    return fail(QStringLiteral("--page %1: no such page here (patients, patient, program, "
-                               "progress, session, questionnaires, admin; patient pages need "
-                               "a patient, session a session)")
-                    .arg(page),
-                2);
+    return fail(
+        QStringLiteral("--page %1: no such page here (patients, patient, calibration, program, "
+                       "progress, session, questionnaires, admin; patient pages need "
+                       "a patient, session a session)")
+            .arg(page),
+        2);
   window.show();
   for (int i = 0; i < 5; ++i)
     QApplication::processEvents();
-  if (!window.grab().save(file, "PNG"))
+  if (!window.grab().save(file, "PNG", 0))  // 0: the smallest file
     return fail(QStringLiteral("cannot write %1").arg(file));
   return 0;
 }

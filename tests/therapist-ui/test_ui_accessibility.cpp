@@ -97,8 +97,8 @@ class TestUiAccessibility : public QObject {
     MainWindow window(clinic.context(clinic.admin), TestClinic::cost());
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    for (const char* page :
-         {"patients", "patient", "program", "progress", "session", "questionnaires"}) {
+    for (const char* page : {"patients", "patient", "calibration", "program", "progress", "session",
+                             "questionnaires"}) {
       QVERIFY2(window.show_page(QString::fromLatin1(page)), page);
       check_named_and_reachable(&window, QString::fromLatin1(page));
     }

@@ -154,8 +154,8 @@ class TestUiTranslations : public QObject {
     {
       MainWindow window(clinic.context(clinic.admin), TestClinic::cost());
       window.show();
-      for (const char* page :
-           {"patients", "patient", "program", "progress", "session", "questionnaires", "admin"}) {
+      for (const char* page : {"patients", "patient", "calibration", "program", "progress",
+                               "session", "questionnaires", "admin"}) {
         QVERIFY2(window.show_page(QString::fromLatin1(page)), page);
         check(&window, QString::fromLatin1(page));
       }

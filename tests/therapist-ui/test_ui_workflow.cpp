@@ -8,6 +8,7 @@
 #include <QtTest>
 #include <csignal>
 
+#include "calibration/calibration_page.h"
 #include "common/display_text.h"
 #include "common/game_process.h"
 #include "egoreach/db/calibrations.h"
@@ -71,9 +72,15 @@ class TestUiWorkflow : public QObject {
     QVERIFY(form.save());
     const std::int64_t patient = *form.patient_id();
 
-    // Calibration: the calibration game, played headlessly by a simulated patient.
-    const auto [calibrated, calibration_problem] = play(clinic, patient, "calibration", 40);
-    QVERIFY2(calibrated, qPrintable(calibration_problem));
+    // Calibration: the calibration game, played headlessly by a simulated patient in its own
+    // process, started and followed from the calibration page.
+    window.open_patient(patient);
+    QVERIFY(window.show_page(QStringLiteral("calibration")));
+    QSignalSpy calibrated(window.calibration_page(), &CalibrationPage::finished);
+    QVERIFY(window.calibration_page()->start(40));
+    QVERIFY(calibrated.wait(60'000));
+    QVERIFY2(calibrated.front().front().toBool(),
+             qPrintable(window.calibration_page()->log_text()));
     auto cal = db::CalibrationRepository(clinic.database()).latest(context.principal, patient);
     QVERIFY(cal && cal.value() && cal.value()->data.jnd_db);
     const double jnd_db = *cal.value()->data.jnd_db;

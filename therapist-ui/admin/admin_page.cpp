@@ -215,8 +215,11 @@ QWidget* AdminPage::build_maintenance_tab() {
                                  .arg(path),
                              QMessageBox::Yes | QMessageBox::No) != QMessageBox::Yes)
       return;
-    Status s = restore_from(path);
-    maintenance_->setText(s ? tr("Restored from %1.").arg(path) : qs(s.error()));
+    QString kept;
+    Status s = restore_from(path, &kept);
+    maintenance_->setText(s ? tr("Restored from %1. The replaced database is kept as %2.")
+                                  .arg(path, kept.isEmpty() ? tr("(nothing to keep)") : kept)
+                            : qs(s.error()));
     if (s)
       emit database_restored();
   });
@@ -363,11 +366,20 @@ Status AdminPage::backup_to(const QString& path) {
   });
 }
 
-Status AdminPage::restore_from(const QString& path) {
+Status AdminPage::restore_from(const QString& path, QString* safety_copy) {
   const std::string target = context_.database->location().sqlite_path;
-  return run_with_progress(tr("Restoring the database…"), [target, path](const auto& progress) {
-    return db::restore_database(path.toStdString(), target, progress);
-  });
+  auto kept = std::make_shared<QString>();
+  Status s =
+      run_with_progress(tr("Restoring the database…"), [target, path, kept](const auto& progress) {
+        auto report = db::restore_database(path.toStdString(), target, progress);
+        if (!report)
+          return Status(Error{report.error()});
+        if (report.value().safety_copy)
+          *kept = qs(*report.value().safety_copy);
+        return Status();
+      });
+  *safety_copy = *kept;
+  return s;
 }
 
 Status AdminPage::check_now(QString* report) {

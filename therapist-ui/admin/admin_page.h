@@ -60,7 +60,7 @@ class AdminPage : public QWidget {
   QWidget* build_maintenance_tab();
   void apply_audit_filter();
   void save_location();
-  Status restore_from(const QString& path);
+  Status restore_from(const QString& path, QString* safety_copy);
 
   const DashboardContext& context_;
   db::PasswordCost cost_;

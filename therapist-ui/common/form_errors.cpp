@@ -5,6 +5,8 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
+#include "common/labels.h"
+
 namespace egoreach::ui {
 
 void FormErrors::add_row(QFormLayout* form, const QString& key, const QString& label,
@@ -14,11 +16,8 @@ void FormErrors::add_row(QFormLayout* form, const QString& key, const QString& l
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(2);
   column->addWidget(field);
-  auto* line = new QLabel;
+  QLabel* line = error_label();
   line->setObjectName(key + QStringLiteral("_error"));
-  line->setWordWrap(true);
-  line->setForegroundRole(QPalette::BrightText);
-  line->setStyleSheet(QStringLiteral("color: #c62828;"));
   line->setVisible(false);
   column->addWidget(line);
   auto* caption = new QLabel(label);

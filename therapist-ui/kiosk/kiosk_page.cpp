@@ -6,6 +6,7 @@
 
 #include "common/display_text.h"
 #include "common/game_process.h"
+#include "common/labels.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/programs.h"
 
@@ -15,10 +16,8 @@ KioskPage::KioskPage(const DashboardContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
   auto* layout = new QVBoxLayout(this);
   layout->addStretch();
-  auto* title = new QLabel;
-  QFont big = title->font();
-  big.setPointSizeF(big.pointSizeF() * 1.8);
-  title->setFont(big);
+  auto* title = page_title(1.8);
+  const QFont big = title->font();
   title->setAlignment(Qt::AlignCenter);
   layout->addWidget(title);
   status_ = new QLabel;

@@ -13,6 +13,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/demo_clinic.h"
 
@@ -70,9 +71,7 @@ FirstRunDialog::FirstRunDialog(QString database_path, db::PasswordCost cost, QWi
   demo_layout->addWidget(demo_button);
   layout->addWidget(demo_box);
 
-  problem_ = new QLabel;
-  problem_->setWordWrap(true);
-  problem_->setStyleSheet(QStringLiteral("color: #c62828;"));
+  problem_ = error_label();
   layout->addWidget(problem_);
 
   connect(create_button, &QPushButton::clicked, this, [this] {

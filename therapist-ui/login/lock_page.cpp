@@ -8,6 +8,7 @@
 #include <QVBoxLayout>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/accounts.h"
 #include "login/login_dialog.h"
 
@@ -17,10 +18,8 @@ LockPage::LockPage(const db::Database& database, db::PasswordCost cost, QWidget*
     : QWidget(parent), database_(database), cost_(cost) {
   auto* layout = new QVBoxLayout(this);
   layout->addStretch();
-  auto* title = new QLabel(tr("The screen is locked"));
-  QFont big = title->font();
-  big.setPointSizeF(big.pointSizeF() * 1.6);
-  title->setFont(big);
+  auto* title = page_title(1.6);
+  title->setText(tr("The screen is locked"));
   title->setAlignment(Qt::AlignCenter);
   layout->addWidget(title);
   who_ = new QLabel;
@@ -33,8 +32,7 @@ LockPage::LockPage(const db::Database& database, db::PasswordCost cost, QWidget*
   password_->setAccessibleName(tr("Password"));
   form->addRow(tr("&Password:"), password_);
   layout->addLayout(form);
-  error_ = new QLabel;
-  error_->setStyleSheet(QStringLiteral("color: #c62828;"));
+  error_ = error_label();
   error_->setAlignment(Qt::AlignCenter);
   layout->addWidget(error_);
   auto* buttons = new QHBoxLayout;

@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "common/labels.h"
 #include "egoreach/db/accounts.h"
 
 namespace egoreach::ui {
@@ -36,10 +37,8 @@ LoginDialog::LoginDialog(const db::Database& database, db::PasswordCost cost, QW
   form->addRow(tr("&User name:"), username_);
   form->addRow(tr("&Password:"), password_);
   layout->addLayout(form);
-  error_ = new QLabel;
+  error_ = error_label();
   error_->setObjectName(QStringLiteral("login_error"));
-  error_->setWordWrap(true);
-  error_->setStyleSheet(QStringLiteral("color: #c62828;"));
   layout->addWidget(error_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   buttons->button(QDialogButtonBox::Ok)->setText(tr("&Sign in"));

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 
 namespace egoreach::ui {
 
@@ -81,9 +82,7 @@ PatientForm::PatientForm(const DashboardContext& context, std::optional<std::int
   errors_.add_row(form, QStringLiteral("height"), tr("H&eight (m):"), height_);
   errors_.add_row(form, QStringLiteral("notes"), tr("N&otes:"), notes_);
   layout->addLayout(form);
-  problem_ = new QLabel;
-  problem_->setWordWrap(true);
-  problem_->setStyleSheet(QStringLiteral("color: #c62828;"));
+  problem_ = error_label();
   layout->addWidget(problem_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel);
   buttons->button(QDialogButtonBox::Save)->setText(tr("&Save"));

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/program_gain.h"
@@ -85,18 +86,17 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
   auto* layout = new QVBoxLayout(this);
   auto* head = new QHBoxLayout;
-  title_ = new QLabel;
-  QFont big = title_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.5);
-  big.setBold(true);
-  title_->setFont(big);
+  title_ = page_title(1.5);
   head->addWidget(title_, 1);
   auto* edit = new QPushButton(tr("&Edit…"));
+  auto* calibration = new QPushButton(tr("&Calibration…"));
+  calibration->setObjectName(QStringLiteral("open_calibration"));
   auto* program = new QPushButton(tr("P&rogram…"));
   program->setObjectName(QStringLiteral("open_program"));
   auto* progress = new QPushButton(tr("Pro&gress"));
   progress->setObjectName(QStringLiteral("open_progress"));
   head->addWidget(edit);
+  head->addWidget(calibration);
   head->addWidget(program);
   head->addWidget(progress);
   layout->addLayout(head);
@@ -139,6 +139,8 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   layout->addWidget(problem_);
 
   connect(edit, &QPushButton::clicked, this, [this] { emit edit_requested(patient_id_); });
+  connect(calibration, &QPushButton::clicked, this,
+          [this] { emit calibration_requested(patient_id_); });
   connect(program, &QPushButton::clicked, this, [this] { emit program_requested(patient_id_); });
   connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {

@@ -28,6 +28,7 @@ class PatientPage : public QWidget {
 
  signals:
   void edit_requested(std::int64_t patient_id);
+  void calibration_requested(std::int64_t patient_id);
   void program_requested(std::int64_t patient_id);
   void progress_requested(std::int64_t patient_id);
   void session_opened(std::int64_t session_id);

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
 
@@ -35,11 +36,7 @@ QDoubleSpinBox* gain_box() {
 ProgramPage::ProgramPage(const DashboardContext& context, QStringList games, QWidget* parent)
     : QWidget(parent), context_(context) {
   auto* layout = new QVBoxLayout(this);
-  title_ = new QLabel;
-  QFont big = title_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.3);
-  big.setBold(true);
-  title_->setFont(big);
+  title_ = page_title();
   layout->addWidget(title_);
   auto* form = new QFormLayout;
   name_ = new QLineEdit;

@@ -17,6 +17,7 @@
 #include <QValueAxis>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/trials.h"
@@ -43,11 +44,7 @@ struct SessionMetrics {
 ProgressPage::ProgressPage(const DashboardContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
   auto* layout = new QVBoxLayout(this);
-  title_ = new QLabel;
-  QFont big = title_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.3);
-  big.setBold(true);
-  title_->setFont(big);
+  title_ = page_title();
   layout->addWidget(title_);
   auto* grid = new QGridLayout;
   const QString names[] = {tr("Gain and detection threshold"),

@@ -16,6 +16,7 @@
 #include <QValueAxis>
 
 #include "common/display_text.h"
+#include "common/labels.h"
 #include "egoreach/db/motion_format.h"
 #include "egoreach/db/sessions.h"
 #include "sessions/trial_table_model.h"
@@ -76,11 +77,7 @@ std::vector<glm::dvec3> real_path(const db::MotionRecording& motion, const std::
 SessionPage::SessionPage(const DashboardContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
   auto* layout = new QVBoxLayout(this);
-  title_ = new QLabel;
-  QFont big = title_->font();
-  big.setPointSizeF(big.pointSizeF() * 1.3);
-  big.setBold(true);
-  title_->setFont(big);
+  title_ = page_title();
   layout->addWidget(title_);
   auto* splitter = new QSplitter(Qt::Vertical);
   model_ = new TrialTableModel(this);
