@@ -8,6 +8,7 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   common/form_errors.cpp
   common/game_process.cpp
   common/labels.cpp
+  common/background_work.cpp
   common/display_text.cpp
   calibration/calibration_page.cpp
   login/login_dialog.cpp
@@ -26,6 +27,7 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   sessions/session_page.cpp
   admin/audit_log_model.cpp
   admin/admin_page.cpp
+  admin/restore_backup.cpp
   kiosk/kiosk_page.cpp
   questionnaires/questionnaires_page.cpp
   main_window.cpp

@@ -70,7 +70,7 @@ void MainWindow::build_staff_pages(db::PasswordCost cost) {
   if (context_.principal.role == db::Role::kAdministrator) {
     admin_ = new AdminPage(context_, cost);
     stack_->addWidget(admin_);
-    connect(admin_, &AdminPage::database_restored, this, &MainWindow::sign_out_requested);
+    connect(admin_, &AdminPage::restore_requested, this, &MainWindow::restore_requested);
   }
   connect(patients_, &PatientListPage::patient_opened, this, &MainWindow::open_patient);
   connect(patients_, &PatientListPage::new_patient_requested, this, &MainWindow::new_patient);

@@ -60,6 +60,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void sign_out_requested();
+  // An administrator confirmed restoring the backup at `path` over the open database.
+  void restore_requested(const QString& path);
   void language_changed(const QString& code);
 
  private:

@@ -147,6 +147,10 @@
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
         <translation>Die Sicherheitsgrenzen lassen nur eine Verstärkung zu: Eine leistungsabhängige Regel kann sie nicht anpassen.</translation>
     </message>
+    <message>
+        <source>Restoring the database…</source>
+        <translation>Datenbank wird wiederhergestellt…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -387,10 +391,6 @@
         <translation>Datenbank wird gesichert…</translation>
     </message>
     <message>
-        <source>Restoring the database…</source>
-        <translation>Datenbank wird wiederhergestellt…</translation>
-    </message>
-    <message>
         <source>Checking the database…</source>
         <translation>Datenbank wird geprüft…</translation>
     </message>
@@ -401,14 +401,6 @@
     <message>
         <source>The database has problems:</source>
         <translation>Die Datenbank hat Probleme:</translation>
-    </message>
-    <message>
-        <source>Restored from %1. The replaced database is kept as %2.</source>
-        <translation>Wiederhergestellt aus %1. Die ersetzte Datenbank ist als %2 aufbewahrt.</translation>
-    </message>
-    <message>
-        <source>(nothing to keep)</source>
-        <translation>(nichts aufzubewahren)</translation>
     </message>
 </context>
 <context>
@@ -787,6 +779,14 @@
     <message>
         <source>&amp;Calibration</source>
         <translation>&amp;Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Wiederhergestellt aus %1. Die ersetzte Datenbank ist als %2 aufbewahrt.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(nichts aufzubewahren)</translation>
     </message>
 </context>
 <context>

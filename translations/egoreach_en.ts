@@ -147,6 +147,10 @@
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
         <translation>The safety limits leave a single gain: a performance-based policy cannot adapt it.</translation>
     </message>
+    <message>
+        <source>Restoring the database…</source>
+        <translation>Restoring the database…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -387,10 +391,6 @@
         <translation>Backing up the database…</translation>
     </message>
     <message>
-        <source>Restoring the database…</source>
-        <translation>Restoring the database…</translation>
-    </message>
-    <message>
         <source>Checking the database…</source>
         <translation>Checking the database…</translation>
     </message>
@@ -401,14 +401,6 @@
     <message>
         <source>The database has problems:</source>
         <translation>The database has problems:</translation>
-    </message>
-    <message>
-        <source>Restored from %1. The replaced database is kept as %2.</source>
-        <translation>Restored from %1. The replaced database is kept as %2.</translation>
-    </message>
-    <message>
-        <source>(nothing to keep)</source>
-        <translation>(nothing to keep)</translation>
     </message>
 </context>
 <context>
@@ -787,6 +779,14 @@
     <message>
         <source>&amp;Calibration</source>
         <translation>&amp;Calibration</translation>
+    </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Restored from %1. The replaced database is kept as %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(nothing to keep)</translation>
     </message>
 </context>
 <context>

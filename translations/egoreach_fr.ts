@@ -147,6 +147,10 @@
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
         <translation>Les limites de sécurité ne laissent qu’un seul gain : une politique selon la performance ne peut pas l’adapter.</translation>
     </message>
+    <message>
+        <source>Restoring the database…</source>
+        <translation>Restauration de la base…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -387,10 +391,6 @@
         <translation>Sauvegarde de la base…</translation>
     </message>
     <message>
-        <source>Restoring the database…</source>
-        <translation>Restauration de la base…</translation>
-    </message>
-    <message>
         <source>Checking the database…</source>
         <translation>Vérification de la base…</translation>
     </message>
@@ -401,14 +401,6 @@
     <message>
         <source>The database has problems:</source>
         <translation>La base a des problèmes :</translation>
-    </message>
-    <message>
-        <source>Restored from %1. The replaced database is kept as %2.</source>
-        <translation>Restauré depuis %1. La base remplacée est conservée dans %2.</translation>
-    </message>
-    <message>
-        <source>(nothing to keep)</source>
-        <translation>(rien à conserver)</translation>
     </message>
 </context>
 <context>
@@ -787,6 +779,14 @@
     <message>
         <source>&amp;Calibration</source>
         <translation>&amp;Calibration</translation>
+    </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Restauré depuis %1. La base remplacée est conservée dans %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(rien à conserver)</translation>
     </message>
 </context>
 <context>

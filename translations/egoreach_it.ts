@@ -147,6 +147,10 @@
         <source>The safety limits leave a single gain: a performance-based policy cannot adapt it.</source>
         <translation>I limiti di sicurezza lasciano un solo guadagno: una politica basata sulla prestazione non può adattarlo.</translation>
     </message>
+    <message>
+        <source>Restoring the database…</source>
+        <translation>Ripristino del database in corso…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -387,10 +391,6 @@
         <translation>Backup del database in corso…</translation>
     </message>
     <message>
-        <source>Restoring the database…</source>
-        <translation>Ripristino del database in corso…</translation>
-    </message>
-    <message>
         <source>Checking the database…</source>
         <translation>Verifica del database in corso…</translation>
     </message>
@@ -401,14 +401,6 @@
     <message>
         <source>The database has problems:</source>
         <translation>Il database ha dei problemi:</translation>
-    </message>
-    <message>
-        <source>Restored from %1. The replaced database is kept as %2.</source>
-        <translation>Ripristinato da %1. Il database sostituito è conservato come %2.</translation>
-    </message>
-    <message>
-        <source>(nothing to keep)</source>
-        <translation>(niente da conservare)</translation>
     </message>
 </context>
 <context>
@@ -787,6 +779,14 @@
     <message>
         <source>&amp;Calibration</source>
         <translation>&amp;Calibrazione</translation>
+    </message>
+    <message>
+        <source>Restored from %1. The replaced database is kept as %2.</source>
+        <translation>Ripristinato da %1. Il database sostituito è conservato come %2.</translation>
+    </message>
+    <message>
+        <source>(nothing to keep)</source>
+        <translation>(niente da conservare)</translation>
     </message>
 </context>
 <context>

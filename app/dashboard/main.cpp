@@ -16,6 +16,7 @@
 #include <QPixmap>
 #include <QTranslator>
 
+#include "admin/restore_backup.h"
 #include "common/display_text.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/database.h"
@@ -140,25 +141,38 @@ int main(int argc, char** argv) {
     if (first.exec() != QDialog::Accepted)
       return 0;
   }
-  auto database = db::Database::open(location);
-  if (!database) {
-    QMessageBox::critical(nullptr, QStringLiteral("EgoReach"), ui::qs(database.error()));
-    return fail(ui::qs(database.error()));
-  }
+  std::optional<db::Database> database;
+  const auto open = [&]() -> bool {
+    auto opened = db::Database::open(location);
+    if (!opened) {
+      QMessageBox::critical(nullptr, QStringLiteral("EgoReach"), ui::qs(opened.error()));
+      fail(ui::qs(opened.error()));
+      return false;
+    }
+    database.emplace(std::move(opened.value()));
+    return true;
+  };
+  if (!open())
+    return 1;
 
   std::unique_ptr<ui::MainWindow> window;
   std::optional<db::Principal> who;
   bool relogin = true;
   while (true) {
     if (relogin) {
-      ui::LoginDialog login(database.value(), cost);
+      ui::LoginDialog login(*database, cost);
       if (login.exec() != QDialog::Accepted || !login.principal())
         return 0;
       who = login.principal();
     }
-    window =
-        std::make_unique<ui::MainWindow>(ui::DashboardContext{&database.value(), *who, play}, cost);
-    enum class Next { kQuit, kSignIn, kLanguage } next = Next::kQuit;
+    window = std::make_unique<ui::MainWindow>(ui::DashboardContext{&*database, *who, play}, cost);
+    enum class Next { kQuit, kSignIn, kLanguage, kRestore } next = Next::kQuit;
+    QString backup;
+    QObject::connect(window.get(), &ui::MainWindow::restore_requested, [&](const QString& path) {
+      backup = path;
+      next = Next::kRestore;
+      QApplication::exit(0);
+    });
     QObject::connect(window.get(), &ui::MainWindow::sign_out_requested, [&] {
       next = Next::kSignIn;
       QApplication::exit(0);
@@ -173,6 +187,21 @@ int main(int argc, char** argv) {
     window.reset();
     if (next == Next::kQuit)
       return status;
-    relogin = next == Next::kSignIn;
+    if (next == Next::kRestore) {
+      // A database in use is never replaced: close ours, restore, open it again.
+      database.reset();
+      auto kept = ui::restore_backup(nullptr, backup, ui::qs(location.sqlite_path));
+      if (kept)
+        QMessageBox::information(
+            nullptr, QStringLiteral("EgoReach"),
+            ui::MainWindow::tr("Restored from %1. The replaced database is kept as %2.")
+                .arg(backup, kept.value().isEmpty() ? ui::MainWindow::tr("(nothing to keep)")
+                                                    : kept.value()));
+      else
+        QMessageBox::critical(nullptr, QStringLiteral("EgoReach"), ui::qs(kept.error()));
+      if (!open())
+        return 1;
+    }
+    relogin = next != Next::kLanguage;
   }
 }

@@ -12,3 +12,4 @@ endfunction()
 
 egoreach_add_benchmark(bench_motion_pipeline core/bench_motion_pipeline.cpp)
 add_subdirectory(db)
+add_subdirectory(ui)

@@ -6,6 +6,7 @@
 
 #include "admin/admin_page.h"
 #include "admin/audit_log_model.h"
+#include "admin/restore_backup.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/maintenance.h"
 #include "egoreach/db/patients.h"
@@ -123,6 +124,45 @@ class TestUiAdmin : public QObject {
     QVERIFY2(report.contains(QStringLiteral("intact")), qPrintable(report));
     // A destination that cannot be written is an error, not a half-written file.
     QVERIFY(!page.backup_to(dir.path() + QStringLiteral("/missing/folder/copy.sqlite")));
+  }
+
+  void restore_replaces_a_closed_database_and_refuses_an_open_one() {
+    QTemporaryDir dir;
+    const QString live = dir.path() + QStringLiteral("/live.sqlite");
+    const QString backup = dir.path() + QStringLiteral("/backup.sqlite");
+    const db::Principal op = db::Principal::local_operator();
+    auto pseudonyms = [&] {
+      auto d = db::Database::open(db::DatabaseLocation::sqlite(live.toStdString()));
+      QStringList out;
+      const auto list = db::PatientRepository(d.value()).list(op);
+      for (const db::PatientSummary& p : list.value())
+        out << QString::fromStdString(p.pseudonym);
+      return out;
+    };
+    {
+      auto d = db::Database::open(db::DatabaseLocation::sqlite(live.toStdString()));
+      QVERIFY(d);
+      db::PatientData p;
+      p.pseudonym = "BEFORE";
+      QVERIFY(db::PatientRepository(d.value()).create(op, p));
+      QVERIFY(db::backup_database(live.toStdString(), backup.toStdString()));
+      p.pseudonym = "AFTER";
+      QVERIFY(db::PatientRepository(d.value()).create(op, p));
+      // Open: refused, nothing changes.
+      auto refused = restore_backup(nullptr, backup, live);
+      QVERIFY(!refused);
+      QVERIFY2(QString::fromStdString(refused.error()).contains(QStringLiteral("in use")),
+               refused.error().c_str());
+    }
+    QCOMPARE(pseudonyms(), (QStringList{"AFTER", "BEFORE"}));
+    auto kept = restore_backup(nullptr, backup, live);
+    QVERIFY2(kept, kept ? "" : kept.error().c_str());
+    QCOMPARE(pseudonyms(), QStringList{"BEFORE"});
+    // The replaced content is kept beside it.
+    QVERIFY(!kept.value().isEmpty());
+    auto safety = db::Database::open(db::DatabaseLocation::sqlite(kept.value().toStdString()));
+    QVERIFY(safety);
+    QCOMPARE(db::PatientRepository(safety.value()).list(op).value().size(), std::size_t{2});
   }
 };
 

@@ -3,25 +3,22 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
-#include <QEventLoop>
 #include <QFileDialog>
 #include <QFormLayout>
-#include <QFutureWatcher>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "admin/audit_log_model.h"
+#include "common/background_work.h"
 #include "common/display_text.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/audit_log.h"
@@ -215,13 +212,7 @@ QWidget* AdminPage::build_maintenance_tab() {
                                  .arg(path),
                              QMessageBox::Yes | QMessageBox::No) != QMessageBox::Yes)
       return;
-    QString kept;
-    Status s = restore_from(path, &kept);
-    maintenance_->setText(s ? tr("Restored from %1. The replaced database is kept as %2.")
-                                  .arg(path, kept.isEmpty() ? tr("(nothing to keep)") : kept)
-                            : qs(s.error()));
-    if (s)
-      emit database_restored();
+    emit restore_requested(path);
   });
   return tab;
 }
@@ -332,60 +323,18 @@ void AdminPage::save_location() {
   maintenance_->setText(tr("Saved: the dashboard opens this database at its next start."));
 }
 
-Status AdminPage::run_with_progress(
-    const QString& label, const std::function<Status(const std::function<void(int, int)>&)>& work) {
-  QProgressDialog progress(label, QString(), 0, 100, this);
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(0);
-  progress.setValue(0);
-  QFutureWatcher<QString> watcher;
-  // Progress crosses from the worker to the window through queued calls.
-  connect(&watcher, &QFutureWatcher<QString>::progressValueChanged, &progress,
-          &QProgressDialog::setValue);
-  QEventLoop loop;
-  connect(&watcher, &QFutureWatcher<QString>::finished, &loop, &QEventLoop::quit);
-  watcher.setFuture(QtConcurrent::run([work](QPromise<QString>& promise) {
-    promise.setProgressRange(0, 100);
-    Status s = work([&](int done, int total) {
-      if (total > 0)
-        promise.setProgressValue(100 * done / total);
-    });
-    promise.addResult(s ? QString() : qs(s.error()));
-  }));
-  loop.exec();
-  const QString error = watcher.result();
-  if (!error.isEmpty())
-    return make_error(error.toStdString());
-  return {};
-}
-
 Status AdminPage::backup_to(const QString& path) {
   const std::string source = context_.database->location().sqlite_path;
-  return run_with_progress(tr("Backing up the database…"), [source, path](const auto& progress) {
-    return db::backup_database(source, path.toStdString(), progress);
-  });
-}
-
-Status AdminPage::restore_from(const QString& path, QString* safety_copy) {
-  const std::string target = context_.database->location().sqlite_path;
-  auto kept = std::make_shared<QString>();
-  Status s =
-      run_with_progress(tr("Restoring the database…"), [target, path, kept](const auto& progress) {
-        auto report = db::restore_database(path.toStdString(), target, progress);
-        if (!report)
-          return Status(Error{report.error()});
-        if (report.value().safety_copy)
-          *kept = qs(*report.value().safety_copy);
-        return Status();
-      });
-  *safety_copy = *kept;
-  return s;
+  return run_in_background(this, tr("Backing up the database…"),
+                           [source, path](const auto& progress) {
+                             return db::backup_database(source, path.toStdString(), progress);
+                           });
 }
 
 Status AdminPage::check_now(QString* report) {
   const std::string path = context_.database->location().sqlite_path;
   auto shared = std::make_shared<QString>();
-  Status s = run_with_progress(tr("Checking the database…"), [path, shared](const auto&) {
+  Status s = run_in_background(this, tr("Checking the database…"), [path, shared](const auto&) {
     auto checked = db::check_database(path);
     if (!checked)
       return Status(Error{checked.error()});

@@ -41,18 +41,16 @@ class AdminPage : public QWidget {
   void filter_audit(const QString& actor, std::optional<std::int64_t> patient_id,
                     std::optional<std::int64_t> from_ms, std::optional<std::int64_t> to_ms);
 
-  // Runs `work` (given a progress callback of pages done, pages total) in a worker thread
-  // behind a progress dialog; the window keeps repainting. Gives the work's status.
-  Status run_with_progress(const QString& label,
-                           const std::function<Status(const std::function<void(int, int)>&)>& work);
   // What the maintenance buttons run (SQLite files only).
   Status backup_to(const QString& path);
   Status check_now(QString* report);
   QString maintenance_text() const;
 
  signals:
-  // The database file's content was replaced: the dashboard must sign in again.
-  void database_restored();
+  // Confirmed by the administrator: replace the database's content by the backup at `path`.
+  // The database must be closed first (a database in use is never replaced), so the
+  // application does it (restore_into_closed_database).
+  void restore_requested(const QString& path);
 
  private:
   QWidget* build_accounts_tab();
@@ -60,7 +58,6 @@ class AdminPage : public QWidget {
   QWidget* build_maintenance_tab();
   void apply_audit_filter();
   void save_location();
-  Status restore_from(const QString& path, QString* safety_copy);
 
   const DashboardContext& context_;
   db::PasswordCost cost_;

@@ -90,6 +90,7 @@ SessionPage::SessionPage(const DashboardContext& context, QWidget* parent)
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   splitter->addWidget(table_);
   paths_ = new QChartView;
@@ -99,6 +100,8 @@ SessionPage::SessionPage(const DashboardContext& context, QWidget* parent)
   paths_->setRenderHint(QPainter::Antialiasing);
   paths_->setMinimumHeight(220);
   splitter->addWidget(paths_);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 1);
   layout->addWidget(splitter, 1);
   problem_ = new QLabel;
   problem_->setWordWrap(true);
