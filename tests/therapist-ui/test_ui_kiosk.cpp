@@ -7,13 +7,18 @@
 #include <QPushButton>
 #include <QtTest>
 
+#include <csignal>
+
 #include "admin/admin_page.h"
+#include "common/game_process.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patient_record.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
+#include "egoreach/db/trials.h"
 #include "kiosk/kiosk_page.h"
 #include "main_window.h"
 #include "patients/patient_list_page.h"
@@ -66,6 +71,36 @@ class TestUiKiosk : public QObject {
     QCOMPARE(buttons, QStringList{KioskPage::tr("Start: %1").arg(QStringLiteral("reaching"))});
     QCOMPARE(window.kiosk_page()->prescribed_games(), QStringList{QStringLiteral("reaching")});
     QVERIFY(!window.kiosk_page()->start(QStringLiteral("calibration")));  // not prescribed
+  }
+
+  void a_killed_game_is_reported_and_its_session_interrupted_at_once() {
+    TestClinic clinic;
+    db::ProgramData program;
+    program.patient_id = clinic.patient_id;
+    program.name = "long";
+    program.games = {"reaching"};
+    program.trials_per_session = 1000;
+    QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+    MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
+    KioskPage* kiosk = window.kiosk_page();
+    QVERIFY(kiosk->start(QStringLiteral("reaching")));
+    db::TrialRepository trials(clinic.database());
+    QTRY_VERIFY_WITH_TIMEOUT(
+        trials.list_for_patient(clinic.therapist, clinic.patient_id).value().size() >= 3, 30'000);
+    QVERIFY(kiosk->game_process_id() > 0);
+    ::kill(static_cast<pid_t>(kiosk->game_process_id()), SIGKILL);
+    QTRY_COMPARE_WITH_TIMEOUT(
+        kiosk->status_text(),
+        GameProcess::tr("The game stopped unexpectedly (crashed or was killed)."), 10'000);
+    // Marked by the dashboard itself, without waiting for another opening of the database.
+    auto sessions = db::SessionRepository(clinic.database())
+                        .list_for_patient(clinic.therapist, clinic.patient_id);
+    QCOMPARE(sessions.value().size(), std::size_t{1});
+    QCOMPARE(sessions.value().front().status, db::SessionStatus::kInterrupted);
+    QVERIFY(trials.list_for_session(clinic.therapist, sessions.value().front().id).value().size() >=
+            3);
+    // The kiosk can start again.
+    QVERIFY(kiosk->game_process_id() == 0);
   }
 
   void without_a_program_the_kiosk_can_start_nothing() {

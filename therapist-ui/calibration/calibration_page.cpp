@@ -18,6 +18,7 @@
 #include "common/game_process.h"
 #include "common/labels.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/sessions.h"
 
 namespace egoreach::ui {
 
@@ -103,8 +104,12 @@ CalibrationPage::CalibrationPage(const DashboardContext& context, QWidget* paren
           [this](const QString& line) { log_->appendPlainText(line); });
   connect(game_, &GameProcess::ended, this, [this](bool ok, const QString& problem) {
     start_->setEnabled(true);
-    if (!ok)
+    if (!ok) {
       log_->appendPlainText(problem);
+      // The dead game's session: interrupted now, its committed answers kept.
+      if (auto marked = db::mark_interrupted_sessions(*context_.database); !marked)
+        log_->appendPlainText(qs(marked.error()));
+    }
     show_latest_run();
     emit finished(ok);
   });

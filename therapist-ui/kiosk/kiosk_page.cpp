@@ -9,6 +9,7 @@
 #include "common/labels.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
 
 namespace egoreach::ui {
 
@@ -47,7 +48,14 @@ KioskPage::KioskPage(const DashboardContext& context, QWidget* parent)
   layout->addStretch();
   game_ = new GameProcess(context_.play_executable, this);
   connect(game_, &GameProcess::ended, this, [this](bool ok, const QString& problem) {
-    status_->setText(ok ? tr("Well done, the session is over.") : problem);
+    // A game that died leaves its session active: mark it interrupted now (its committed
+    // trials stay), rather than at the next opening of the database.
+    QString text = ok ? tr("Well done, the session is over.") : problem;
+    if (!ok) {
+      if (auto marked = db::mark_interrupted_sessions(*context_.database); !marked)
+        text += QLatin1Char('\n') + qs(marked.error());
+    }
+    status_->setText(text);
     for (QPushButton* b : buttons_)
       b->setEnabled(true);
   });
@@ -68,6 +76,10 @@ bool KioskPage::start(const QString& game) {
   launch.trials = trials_;
   game_->start(launch);
   return true;
+}
+
+qint64 KioskPage::game_process_id() const {
+  return game_->running() ? game_->process_id() : 0;
 }
 
 QString KioskPage::status_text() const {

@@ -27,6 +27,8 @@ class KioskPage : public QWidget {
   const QStringList& prescribed_games() const { return games_; }
   bool start(const QString& game);
   QString status_text() const;
+  // The running game's process id, 0 when none runs.
+  qint64 game_process_id() const;
 
  private:
   const DashboardContext& context_;
