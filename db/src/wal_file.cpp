@@ -126,30 +126,37 @@ Result<WalSummary> inspect_wal(const std::string& db_path, std::uint32_t db_page
   }
   if (read == Frame::kEnd)
     return summary;
-  // SQLite drops everything from the frame that ended the walk. Past it, each frame of this
-  // log can still be checked against the checksum stored in the frame before. Only the last
-  // transaction can be cut short by a crash (each commit is flushed before the next
-  // transaction starts), so intact commits of two more transactions after the end mean the
-  // log was damaged after it was written (a checksum, a salt or a page number): refuse
-  // rather than let them be dropped.
+  // SQLite drops every transaction from the frame that ended the walk on. Only the last one
+  // can be cut short by a crash (its frames are written after every earlier commit), so a
+  // second transaction committed intact from there on means the log was damaged after it
+  // was written (a checksum, a salt or a page number): refuse rather than let them be
+  // dropped. Past the end, a frame is intact when its checksum follows from the one stored
+  // in the frame before, or from the one the frame before should have had (when only its
+  // stored checksum was damaged).
   const std::uint32_t bad_frame = frames + 1;
   const std::string why = broken ? " fails its checksum" : " has a damaged salt or page number";
+  int lost = be32(&frame[4]) != 0 ? 1 : 0;  // the frame that ended the walk, when a commit
   Checksum stored;
   stored.s1 = be32(&frame[16]);
   stored.s2 = be32(&frame[20]);
-  int later_commits = 0;
+  Checksum expected = checksum_after(chain);
   while ((read = read_frame()) != Frame::kEnd) {
-    if (read == Frame::kOurs && checksum_after(stored).equals(&frame[16]) && be32(&frame[4]) != 0)
-      ++later_commits;
+    const Checksum after_stored = checksum_after(stored);
+    const Checksum after_expected = checksum_after(expected);
+    const bool intact = read == Frame::kOurs &&
+                        (after_stored.equals(&frame[16]) || after_expected.equals(&frame[16]));
+    if (intact && be32(&frame[4]) != 0)
+      ++lost;
     stored.s1 = be32(&frame[16]);
     stored.s2 = be32(&frame[20]);
+    expected = intact ? stored : after_expected;
   }
-  if (later_commits >= 2) {
+  if (lost >= 2) {
     return make_error(path + ": the write-ahead log of " + db_path + " is damaged: frame " +
-                      std::to_string(bad_frame) + why + ", and " + std::to_string(later_commits) +
-                      " committed transactions after it would be dropped; nothing was changed: "
-                      "restore the database from a backup, or move the -wal away to open it "
-                      "without them");
+                      std::to_string(bad_frame) + why + ", and the " + std::to_string(lost) +
+                      " committed transactions from it on would be dropped; nothing was "
+                      "changed: restore the database from a backup, or move the -wal away to "
+                      "open it without them");
   }
   return summary;
 }

@@ -356,6 +356,40 @@ void TestReadOnlyOpen::logs_that_cannot_be_the_databases_are_refused() {
                  std::string::npos,
              db.error().c_str());
   }
+  // The commit frames of the five transactions.
+  std::vector<std::size_t> commits;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const std::size_t at = 32 + f * frame_bytes + 4;
+    if (good_log[at] != 0 || good_log[at + 1] != 0 || good_log[at + 2] != 0 ||
+        good_log[at + 3] != 0)
+      commits.push_back(f);
+  }
+  QCOMPARE(commits.size(), std::size_t{5});
+  // T4's commit frame damaged: T4 and T5 would be dropped, T5 committed after it.
+  std::string fourth = good_log;
+  const std::size_t in_fourth = 32 + commits[3] * frame_bytes + 24 + 300;
+  fourth[in_fourth] = static_cast<char>(fourth[in_fourth] ^ 0x01);
+  write_bytes(five + "-wal", fourth);
+  {
+    auto db = Database::open(DatabaseLocation::sqlite(five), read_only());
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("frame " + std::to_string(commits[3] + 1) +
+                             " fails its checksum, and the 2 committed transactions") !=
+                 std::string::npos,
+             db.error().c_str());
+  }
+  // Only frame 1's stored checksum damaged: the frames after it are still known intact by
+  // the checksum frame 1 should have had.
+  std::string checksum_only = good_log;
+  checksum_only[32 + 17] = static_cast<char>(checksum_only[32 + 17] ^ 0x40);
+  write_bytes(five + "-wal", checksum_only);
+  {
+    auto db = Database::open(DatabaseLocation::sqlite(five), read_only());
+    QVERIFY(!db.ok());
+    QVERIFY2(db.error().find("frame 1 fails its checksum, and the 5 committed transactions") !=
+                 std::string::npos,
+             db.error().c_str());
+  }
   std::string late = good_log;
   const std::size_t last = 32 + (frames - 1) * frame_bytes + 24 + 100;
   late[last] = static_cast<char>(late[last] ^ 0x20);
