@@ -1,11 +1,8 @@
 #include "session/session_plan.h"
 
-#include <algorithm>
-
-#include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/program_gain.h"
 #include "egoreach/db/programs.h"
-#include "egoreach/db/trials.h"
 
 namespace egoreach::session {
 
@@ -30,18 +27,16 @@ Result<SessionPlan> plan_session(const db::Database& database, const db::Princip
   if (p.height_m)
     plan.height_m = static_cast<float>(*p.height_m);
 
-  auto calibration = db::CalibrationRepository(database).latest(who, patient_id);
-  if (!calibration)
-    return Error{calibration.error()};
-  if (calibration.value() && calibration.value()->data.jnd_db) {
-    const double jnd = *calibration.value()->data.jnd_db;
-    plan.prescription.gain_inputs.amplification_jnd_db = jnd;
-    plan.prescription.gain_inputs.amplification_jnd_censoring =
-        calibration.value()->data.jnd_censoring;
-    plan.profile.amplification_detection.threshold_db = jnd;
-  }
-
+  // The gain inputs and the program's policy as the dashboard reads them, so that the gain
+  // it announces is the gain played.
   games::Prescription& rx = plan.prescription;
+  auto inputs = db::load_gain_inputs(database, who, patient_id);
+  if (!inputs)
+    return Error{inputs.error()};
+  rx.gain_inputs = inputs.value();
+  if (rx.gain_inputs.amplification_jnd_db)
+    plan.profile.amplification_detection.threshold_db = *rx.gain_inputs.amplification_jnd_db;
+
   auto program = db::ProgramRepository(database).active_for_patient(who, patient_id);
   if (!program)
     return Error{program.error()};
@@ -49,35 +44,11 @@ Result<SessionPlan> plan_session(const db::Database& database, const db::Princip
     const db::ProgramData& d = program.value()->data;
     plan.program_id = program.value()->id;
     rx.trials = d.trials_per_session;
-    rx.limits.max_amplification_db = std::max(0.0, d.max_gain_db);
-    rx.limits.max_hindrance_db = std::max(0.0, -d.min_gain_db);
-    rx.limits.max_change_db = 1.0;
-    if (d.gain_policy == "below_jnd") {
-      rx.policy = calibration::JndRelativeGainPolicy{calibration::DistortionSign::amplify, 0.8};
-    } else if (d.gain_policy == "progressive") {
-      calibration::PerformanceGainPolicy policy;
-      policy.initial_gain_db = d.gain_db;
-      rx.policy = policy;
-    } else {
-      rx.policy = calibration::FixedGainPolicy{d.gain_db};
-    }
+    rx.limits = db::program_safety_limits(d);
+    rx.policy = db::program_gain_policy(d);
   }
   if (trials)
     rx.trials = *trials;
-
-  auto history = db::TrialRepository(database).progress(who, patient_id);
-  if (!history)
-    return Error{history.error()};
-  for (const db::SessionProgress& s : history.value()) {
-    if (s.trial_count == 0)
-      continue;
-    calibration::SessionOutcome outcome;
-    outcome.gain_db = s.mean_gain_db.value_or(0.0);
-    outcome.trials = static_cast<int>(s.trial_count);
-    outcome.successes =
-        static_cast<int>(std::lround(s.success_rate * static_cast<double>(s.trial_count)));
-    rx.gain_inputs.history.push_back(outcome);
-  }
   return plan;
 }
 
