@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqt6sql6-sqlite libqt6sql6-psql libqt6opengl6-dev
+  libqt6sql6-sqlite libqt6sql6-psql libqt6opengl6-dev qt6-qpa-plugins
   libsqlite3-dev sqlite3 libglm-dev libeigen3-dev libsodium-dev libzstd-dev zlib1g-dev
   libopenxr-dev libopenxr-loader1 libopenxr-utils openxr-layer-corevalidation
   libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth libxxf86vm-dev

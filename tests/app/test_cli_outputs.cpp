@@ -30,6 +30,7 @@ class TestCliOutputs : public QObject {
   void file_outputs_follow_the_rules_data();
   void file_outputs_follow_the_rules();
   void csv_export_writes_a_new_folder_or_nothing();
+  void an_output_never_replaces_an_input();
 
  private:
   std::string path(const std::string& name) const {
@@ -232,6 +233,46 @@ void TestCliOutputs::csv_export_writes_a_new_folder_or_nothing() {
   QVERIFY(fs::is_symlink(path("dangling")) && !fs::exists(path("nowhere")));
   QVERIFY(S_ISFIFO(mode_of(path("fifo"))));
   QVERIFY(no_temporary_in(entries(dir_->path().toStdString())));
+}
+
+// distort, retarget and track refuse an --out that is one of their inputs, named directly,
+// through another path or through a symbolic link; the input stays byte for byte.
+void TestCliOutputs::an_output_never_replaces_an_input() {
+  const std::string in = path("in.bvh");
+  const std::string target = path("target.bvh");
+  put(in, humanoid_bvh(10), 0600);
+  put(target, humanoid_bvh(1, 1.5f), 0600);
+  const std::string link = path("link.bvh");
+  QVERIFY(::symlink(in.c_str(), link.c_str()) == 0);
+  const std::string dotted = dir_->path().toStdString() + "/./in.bvh";
+  const std::string in_before = file_content(in);
+  const std::string target_before = file_content(target);
+  const std::vector<std::vector<std::string>> commands = {
+      {"distort", "--in", in, "--gain-db", "3", "--out"},
+      {"retarget", "--in", in, "--target", target, "--out"},
+      {"track", "--in", in, "--out"},
+  };
+  for (const auto& command : commands) {
+    for (const std::string& out : {in, dotted, link}) {
+      std::vector<std::string> args = command;
+      args.push_back(out);
+      const ChildRun r = run_child("egoreach-cli", args, 2LL << 30, 60);
+      QVERIFY2(r.exit_code == 1 && r.err.find("is the --in file") != std::string::npos,
+               (command[0] + " --out " + out + ": " + r.err).c_str());
+    }
+  }
+  std::vector<std::string> over_target = commands[1];
+  over_target.push_back(target);
+  const ChildRun r = run_child("egoreach-cli", over_target, 2LL << 30, 60);
+  QVERIFY2(r.exit_code == 1 && r.err.find("is the --target file") != std::string::npos,
+           r.err.c_str());
+  QVERIFY(file_content(in) == in_before);
+  QVERIFY(file_content(target) == target_before);
+  QVERIFY(std::filesystem::is_symlink(link));
+  // A different output is written as before.
+  std::vector<std::string> fine = commands[0];
+  fine.push_back(path("out.bvh"));
+  QCOMPARE(run_child("egoreach-cli", fine, 2LL << 30, 60).exit_code, 0);
 }
 
 QTEST_GUILESS_MAIN(TestCliOutputs)

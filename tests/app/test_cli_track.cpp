@@ -205,7 +205,7 @@ void TestCliTrack::bad_input_is_a_clear_error_and_writes_nothing() {
   const QString again = QFileInfo(in).absolutePath() + "/./" + QFileInfo(in).fileName();
   for (const QString& same : {in, again}) {
     const CliRun over = run_cli({"track", "--in", in, "--out", same});
-    QVERIFY2(over.code > 0 && over.err.contains("is the input file"), qPrintable(over.err));
+    QVERIFY2(over.code > 0 && over.err.contains("is the --in file"), qPrintable(over.err));
     QVERIFY(file_content(in.toStdString()) == recording);
   }
   // The output is a folder: refused, nothing written in it.

@@ -37,6 +37,8 @@ int run_distort_command(const std::vector<std::string>& raw_args) {
   const auto out_path = args.value("out");
   if (!in_path || !out_path)
     return fail("--in IN.bvh and --out OUT.bvh are required");
+  if (Status s = check_output_is_not_an_input(args, *out_path); !s)
+    return fail(s.error());
 
   auto setup = motion_setup_from_options(args, true);
   if (!setup)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <sstream>
 
 #include "egoreach/core/io/excerpt.h"
@@ -164,6 +165,18 @@ Result<MotionCommandSetup> motion_setup_from_options(const ArgumentList& args, b
       !k)
     return Error{k.error()};
   return setup;
+}
+
+Status check_output_is_not_an_input(const ArgumentList& args, const std::string& out_path) {
+  for (const char* option : {"in", "target", "body"}) {
+    const auto input = args.value(option);
+    std::error_code error;  // a missing output is not an input
+    if (input && std::filesystem::equivalent(*input, out_path, error)) {
+      return make_error("--out " + out_path + " is the --" + option + " file " + *input +
+                        ": write the output elsewhere");
+    }
+  }
+  return {};
 }
 
 }  // namespace egoreach::cli

@@ -1,6 +1,6 @@
 #pragma once
-// Options shared by the motion commands (distort, retarget): the distortion, the
-// effectors, the units of the input files and the body of a skeleton.
+// Options shared by the motion commands (distort, retarget, track): the distortion, the
+// effectors, the units of the input files, the body of a skeleton, the output file.
 
 #include <array>
 #include <string>
@@ -40,5 +40,9 @@ struct MotionCommandSetup {
   std::vector<std::string> warnings;
 };
 Result<MotionCommandSetup> motion_setup_from_options(const ArgumentList& args, bool gain_required);
+
+// Refuses an --out that is one of the command's input files (--in, --target, --body),
+// through any path or link: an output must never replace what it is computed from.
+Status check_output_is_not_an_input(const ArgumentList& args, const std::string& out_path);
 
 }  // namespace egoreach::cli

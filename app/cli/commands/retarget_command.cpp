@@ -35,6 +35,8 @@ int run_retarget_command(const std::vector<std::string>& raw_args) {
   if (!in_path || !target_path || !out_path) {
     return fail("--in IN.bvh, --target TARGET.bvh and --out OUT.bvh are required");
   }
+  if (Status s = check_output_is_not_an_input(args, *out_path); !s)
+    return fail(s.error());
   auto setup = motion_setup_from_options(args, false);
   if (!setup)
     return fail(setup.error());

@@ -87,9 +87,8 @@ int run_track_command(const std::vector<std::string>& raw_args) {
   if (!in_path || !out_path)
     return fail("--in IN.bvh and --out OUT.bvh are required");
   // The reconstruction must never replace the recording it is measured against.
-  std::error_code same_error;
-  if (std::filesystem::equivalent(*in_path, *out_path, same_error))
-    return fail("--out " + *out_path + " is the input file: write the reconstruction elsewhere");
+  if (Status s = check_output_is_not_an_input(args, *out_path); !s)
+    return fail(s.error());
   auto trackers = trackers_from_options(args);
   if (!trackers)
     return fail(trackers.error());
