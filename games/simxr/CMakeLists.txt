@@ -12,10 +12,12 @@ find_package(Threads REQUIRED)
 # the negotiation function.
 add_library(egoreach_simxr_runtime STATIC
   src/actions.cpp
+  src/device_paths.cpp
   src/dispatch.cpp
   src/frame.cpp
   src/frame_timing.cpp
   src/gl_context.cpp
+  src/hand_tracking.cpp
   src/haptics_log.cpp
   src/image_dump.cpp
   src/instance.cpp
@@ -30,6 +32,7 @@ add_library(egoreach_simxr_runtime STATIC
   src/spaces.cpp
   src/swapchain.cpp
   src/system.cpp
+  src/vive_trackers.cpp
 )
 target_include_directories(egoreach_simxr_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,6 +1,7 @@
 #include "actions.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -14,10 +15,12 @@
 
 namespace egoreach::simxr {
 
-float component_value(const DeviceSample& sample, int hand, const std::string& subpath) {
+float component_value(const DeviceSample& sample, int device, const std::string& subpath) {
   const bool select =
       subpath.starts_with("/input/select/") || subpath.starts_with("/input/trigger/");
-  return select && sample.select[static_cast<std::size_t>(hand)] ? 1.0f : 0.0f;
+  return select && !is_tracker_device(device) && sample.select[static_cast<std::size_t>(device)]
+             ? 1.0f
+             : 0.0f;
 }
 
 namespace api {
@@ -32,9 +35,6 @@ constexpr std::string_view kProfilePreference[] = {
     "/interaction_profiles/oculus/go_controller",
     "/interaction_profiles/google/daydream_controller",
 };
-
-constexpr std::string_view kTopLevelPaths[] = {"/user/hand/left", "/user/hand/right", "/user/head",
-                                               "/user/gamepad", "/user/treadmill"};
 
 // A name of [a-z0-9-_.], non-empty and nul-terminated within its array.
 template <std::size_t N>
@@ -65,13 +65,19 @@ bool is_attached_to(const ActionData& action, std::uint64_t session) {
                                set->attached_to.end();
 }
 
-// The hands a query with `subaction` reads (both for XR_NULL_PATH), or an error code.
-XrResult query_hands(const char* function, const ActionData& action, XrPath subaction, int hands[2],
-                     int* count) {
+// The devices a query reads: every one for XR_NULL_PATH, or the subaction path's.
+struct DeviceSet {
+  std::array<int, kDeviceCount> devices{};
+  int count = 0;
+};
+
+// The devices a query with `subaction` reads, or an error code.
+XrResult query_devices(const char* function, const ActionData& action, XrPath subaction,
+                       DeviceSet* out) {
+  out->count = 0;
   if (subaction == XR_NULL_PATH) {
-    hands[0] = 0;
-    hands[1] = 1;
-    *count = 2;
+    for (int device = 0; device < kDeviceCount; ++device)
+      out->devices[static_cast<std::size_t>(out->count++)] = device;
     return XR_SUCCESS;
   }
   const Instance& instance = *runtime().instance;
@@ -81,9 +87,9 @@ XrResult query_hands(const char* function, const ActionData& action, XrPath suba
       action.subaction_paths.end())
     return fail(XR_ERROR_PATH_UNSUPPORTED, function,
                 "the subaction path is not one of action '" + action.name + "'");
-  const int hand = hand_index(instance, subaction);
-  *count = hand >= 0 ? 1 : 0;
-  hands[0] = hand;
+  const int device = device_index(instance, subaction);
+  if (device >= 0)
+    out->devices[static_cast<std::size_t>(out->count++)] = device;
   return XR_SUCCESS;
 }
 
@@ -104,11 +110,11 @@ XrResult find_attached_action(const char* function, std::uint64_t session, XrAct
   return XR_SUCCESS;
 }
 
-// The combined state of the hands asked for.
-ActionData::State combined(const ActionData& action, const int hands[2], int count) {
+// The combined state of the devices asked for.
+ActionData::State combined(const ActionData& action, const DeviceSet& asked) {
   ActionData::State result;
-  for (int i = 0; i < count; ++i) {
-    const ActionData::State& s = action.state[static_cast<std::size_t>(hands[i])];
+  for (int i = 0; i < asked.count; ++i) {
+    const ActionData::State& s = action.state[static_cast<std::size_t>(asked.devices[i])];
     if (!s.active)
       continue;
     if (!result.active || std::fabs(s.value) > std::fabs(result.value)) {
@@ -142,23 +148,22 @@ XrResult get_action_state(const char* function, XrSession session, const XrActio
             find_attached_action(function, raw(session), info->action, action_type, &action);
         XR_FAILED(r))
       return r;
-    int hands[2] = {-1, -1}, count = 0;
-    if (const XrResult r = query_hands(function, *action, info->subactionPath, hands, &count);
+    DeviceSet asked;
+    if (const XrResult r = query_devices(function, *action, info->subactionPath, &asked);
         XR_FAILED(r))
       return r;
-    const ActionData::State state = combined(*action, hands, count);
+    const ActionData::State state = combined(*action, asked);
     fill(*out, state);
     out->isActive = state.active ? XR_TRUE : XR_FALSE;
     return XR_SUCCESS;
   });
 }
 
-// The session, the vibration action and the hands an XrHapticActionInfo names.
+// The session, the vibration action and the devices an XrHapticActionInfo names.
 struct HapticTarget {
   Session* session = nullptr;
   ActionData* action = nullptr;
-  int hands[2] = {-1, -1};
-  int count = 0;
+  DeviceSet devices;
 };
 
 XrResult find_haptic_target(const char* function, XrSession session, const XrHapticActionInfo* info,
@@ -171,16 +176,16 @@ XrResult find_haptic_target(const char* function, XrSession session, const XrHap
                                               XR_ACTION_TYPE_VIBRATION_OUTPUT, &out->action);
       XR_FAILED(r))
     return r;
-  return query_hands(function, *out->action, info->subactionPath, out->hands, &out->count);
+  return query_devices(function, *out->action, info->subactionPath, &out->devices);
 }
 
-// write(user path) for each of the target's hands that has a bound haptic output.
+// write(user path) for each of the target's devices that has a bound haptic output.
 template <typename Write>
-void for_each_bound_hand(const HapticTarget& target, Write&& write) {
-  for (int i = 0; i < target.count; ++i) {
-    const int hand = target.hands[i];
-    if (hand >= 0 && !target.action->bound[static_cast<std::size_t>(hand)].empty())
-      write(hand == 0 ? "/user/hand/left" : "/user/hand/right");
+void for_each_bound_device(const HapticTarget& target, Write&& write) {
+  for (int i = 0; i < target.devices.count; ++i) {
+    const int device = target.devices.devices[static_cast<std::size_t>(i)];
+    if (!target.action->bound[static_cast<std::size_t>(device)].empty())
+      write(device_user_path(device));
   }
 }
 
@@ -268,8 +273,7 @@ XrResult xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrActio
       const std::string* text = rt.instance->paths.find(path);
       if (text == nullptr)
         return fail(XR_ERROR_PATH_INVALID, where, "unknown subaction path");
-      if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *text) ==
-              std::end(kTopLevelPaths) ||
+      if (!is_top_level_user_path(*rt.instance, *text) ||
           std::find(subactions.begin(), subactions.end(), path) != subactions.end())
         return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     "subaction path " + *text + " is not a top-level user path, or repeated");
@@ -326,7 +330,7 @@ XrResult xrSuggestInteractionProfileBindings(XrInstance instance,
     if (profile_path == nullptr)
       return fail(XR_ERROR_PATH_INVALID, where, "unknown interaction profile path");
     const InteractionProfile* profile = find_interaction_profile(*profile_path);
-    if (profile == nullptr)
+    if (profile == nullptr || (profile->path == kViveTrackerProfile && !live->trackers))
       return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                   "interaction profile " + *profile_path + " is not one the runtime knows");
     std::vector<SuggestedBinding> bindings;
@@ -380,31 +384,41 @@ XrResult xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsA
       }
     }
     instance.any_attached = true;
-    // The profile: the first of the preference list the application suggested bindings for.
+    // The hands' profile: the first of the preference list the application suggested
+    // bindings for (or any other controller profile it suggested).
     s->profile.clear();
     for (const std::string_view candidate : kProfilePreference)
       if (instance.suggested.contains(std::string(candidate))) {
         s->profile = candidate;
         break;
       }
-    if (s->profile.empty() && !instance.suggested.empty())
-      s->profile = instance.suggested.begin()->first;
-    if (!s->profile.empty()) {
-      const InteractionProfile& profile = *find_interaction_profile(s->profile);
-      for (const SuggestedBinding& b : instance.suggested[s->profile]) {
+    for (const auto& [suggested, bindings] : instance.suggested)
+      if (s->profile.empty() && suggested != kViveTrackerProfile)
+        s->profile = suggested;
+    // Binds a profile's suggestions for the devices that are connected.
+    const auto bind = [&](const std::string& profile_path) {
+      const InteractionProfile& profile = *find_interaction_profile(profile_path);
+      for (const SuggestedBinding& b : instance.suggested[profile_path]) {
         if (!is_attached_to(*b.action, raw(session)))
           continue;
         const auto target = resolve_binding(profile, b.path);
-        const int hand = hand_index(instance, instance.paths.lookup(target->user_path));
+        const int device = device_index(instance, target->user_path);
         const auto& subactions = b.action->subaction_paths;
         const bool declared =
             subactions.empty() ||
             std::find(subactions.begin(), subactions.end(),
                       instance.paths.lookup(target->user_path)) != subactions.end();
-        if (hand >= 0 && declared)
-          b.action->bound[static_cast<std::size_t>(hand)].emplace_back(target->subpath);
+        if (device >= 0 && is_connected(instance, device) && declared)
+          b.action->bound[static_cast<std::size_t>(device)].emplace_back(target->subpath);
       }
-    }
+    };
+    if (!s->profile.empty())
+      bind(s->profile);
+    // Trackers have their own profile, in use beside the controllers'.
+    s->trackers_bound =
+        instance.trackers && instance.suggested.contains(std::string(kViveTrackerProfile));
+    if (s->trackers_bound)
+      bind(std::string(kViveTrackerProfile));
     XrEventDataBuffer event{};
     auto& changed = *reinterpret_cast<XrEventDataInteractionProfileChanged*>(&event);
     changed.type = XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED;
@@ -430,12 +444,15 @@ XrResult xrGetCurrentInteractionProfile(XrSession session, XrPath top_level,
     const std::string* path = instance.paths.find(top_level);
     if (path == nullptr)
       return fail(XR_ERROR_PATH_INVALID, where, "unknown path");
-    if (std::find(std::begin(kTopLevelPaths), std::end(kTopLevelPaths), *path) ==
-        std::end(kTopLevelPaths))
+    if (!is_top_level_user_path(instance, *path))
       return fail(XR_ERROR_PATH_UNSUPPORTED, where, *path + " is not a top-level user path");
-    state->interactionProfile = hand_index(instance, top_level) >= 0 && !s->profile.empty()
-                                    ? *instance.paths.intern(s->profile)
-                                    : XR_NULL_PATH;
+    const int device = device_index(instance, top_level);
+    std::string_view profile;
+    if (device >= 0 && !is_tracker_device(device))
+      profile = s->profile;
+    else if (device >= 0 && is_connected(instance, device) && s->trackers_bound)
+      profile = kViveTrackerProfile;
+    state->interactionProfile = profile.empty() ? XR_NULL_PATH : *instance.paths.intern(profile);
     return XR_SUCCESS;
   });
 }
@@ -486,16 +503,16 @@ XrResult xrSyncActions(XrSession session, const XrActionsSyncInfo* info) {
       const auto it = std::find_if(active.begin(), active.end(),
                                    [&](const auto& a) { return a.first == &set; });
       for (const auto& action : set.actions) {
-        for (int hand = 0; hand < 2; ++hand) {
-          ActionData::State& state = action->state[static_cast<std::size_t>(hand)];
-          const bool hand_active =
+        for (int device = 0; device < kDeviceCount; ++device) {
+          ActionData::State& state = action->state[static_cast<std::size_t>(device)];
+          const bool device_active =
               it != active.end() &&
-              (it->second == XR_NULL_PATH || hand_index(*rt.instance, it->second) == hand);
-          const auto& bound = action->bound[static_cast<std::size_t>(hand)];
-          const bool now_active = focused && hand_active && !bound.empty();
+              (it->second == XR_NULL_PATH || device_index(*rt.instance, it->second) == device);
+          const auto& bound = action->bound[static_cast<std::size_t>(device)];
+          const bool now_active = focused && device_active && !bound.empty();
           float value = 0.0f;
           for (const std::string& component : bound)
-            value = std::max(value, component_value(sample, hand, component));
+            value = std::max(value, component_value(sample, device, component));
           const bool boolean = value > 0.5f;
           const bool was_active = state.active;
           state.changed = now_active && was_active &&
@@ -567,10 +584,9 @@ XrResult xrEnumerateBoundSourcesForAction(XrSession session,
       return r;
     Instance& instance = *runtime().instance;
     std::vector<XrPath> paths;
-    for (int hand = 0; hand < 2; ++hand)
-      for (const std::string& component : action->bound[static_cast<std::size_t>(hand)])
-        paths.push_back(*instance.paths.intern(
-            (hand == 0 ? "/user/hand/left" : "/user/hand/right") + component));
+    for (int device = 0; device < kDeviceCount; ++device)
+      for (const std::string& component : action->bound[static_cast<std::size_t>(device)])
+        paths.push_back(*instance.paths.intern(device_user_path(device) + component));
     return two_call(where, capacity, count, sources, static_cast<std::uint32_t>(paths.size()),
                     [&](XrPath& path, std::uint32_t i) {
                       path = paths[i];
@@ -600,18 +616,28 @@ XrResult xrGetInputSourceLocalizedName(XrSession session,
     const std::string* path = runtime().instance->paths.find(info->sourcePath);
     if (path == nullptr)
       return fail(XR_ERROR_PATH_INVALID, where, "unknown source path");
-    const bool left = path->starts_with("/user/hand/left/");
-    const bool right = path->starts_with("/user/hand/right/");
-    if (!left && !right)
+    const Instance& instance = *runtime().instance;
+    int device = -1;
+    std::string user;
+    for (int d = 0; d < kDeviceCount && device < 0; ++d) {
+      user = device_user_path(d);
+      if (path->starts_with(user + "/") && device_index(instance, user) == d)
+        device = d;
+    }
+    if (device < 0)
       return fail(XR_ERROR_PATH_UNSUPPORTED, where, *path + " is not a bound source");
     std::string name;
     const auto add = [&](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
     if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_USER_PATH_BIT) != 0)
-      add(left ? "Left Hand" : "Right Hand");
+      add(device == tracking::kLeft ? "Left Hand"
+          : device == tracking::kRight
+              ? "Right Hand"
+              : component_label("/role/" +
+                                std::string(tracking::tracker_role_name(tracker_role(device)))));
     if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_INTERACTION_PROFILE_BIT) != 0)
-      add("Simulated Controller");
+      add(is_tracker_device(device) ? "Simulated Vive Tracker" : "Simulated Controller");
     if ((info->whichComponents & XR_INPUT_SOURCE_LOCALIZED_NAME_COMPONENT_BIT) != 0)
-      add(component_label(std::string_view(*path).substr(left ? 15 : 16)));
+      add(component_label(std::string_view(*path).substr(user.size())));
     return two_call(where, capacity, count, buffer, static_cast<std::uint32_t>(name.size() + 1),
                     [&](char& c, std::uint32_t i) {
                       c = i < name.size() ? name[i] : '\0';
@@ -637,8 +663,8 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
     if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
-      for_each_bound_hand(target, [&](const char* hand) {
-        log->apply(monotonic_now_ns(), target.action->name, hand, vibration.duration,
+      for_each_bound_device(target, [&](const std::string& device) {
+        log->apply(monotonic_now_ns(), target.action->name, device, vibration.duration,
                    vibration.frequency, vibration.amplitude);
       });
     return XR_SUCCESS;
@@ -654,8 +680,8 @@ XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info)
     if (target.session->queued_state != XR_SESSION_STATE_FOCUSED)
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
-      for_each_bound_hand(target, [&](const char* hand) {
-        log->stop(monotonic_now_ns(), target.action->name, hand);
+      for_each_bound_device(target, [&](const std::string& device) {
+        log->stop(monotonic_now_ns(), target.action->name, device);
       });
     return XR_SUCCESS;
   });

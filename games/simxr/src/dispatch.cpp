@@ -20,6 +20,8 @@ const Entry kGlobal[] = {SIMXR_GLOBAL_FUNCTIONS(SIMXR_ENTRY)};
 const Entry kCore[] = {SIMXR_CORE_FUNCTIONS(SIMXR_ENTRY)};
 const Entry kOpenGL[] = {SIMXR_OPENGL_FUNCTIONS(SIMXR_ENTRY)};
 const Entry kPatient[] = {SIMXR_PATIENT_FUNCTIONS(SIMXR_ENTRY)};
+const Entry kTrackers[] = {SIMXR_TRACKER_FUNCTIONS(SIMXR_ENTRY)};
+const Entry kHandTracking[] = {SIMXR_HAND_TRACKING_FUNCTIONS(SIMXR_ENTRY)};
 #undef SIMXR_ENTRY
 
 template <std::size_t N>
@@ -54,6 +56,10 @@ XrResult xrGetInstanceProcAddr(XrInstance instance, const char* name,
       found = find(kOpenGL, name);
     if (found == nullptr && live->patient)
       found = find(kPatient, name);
+    if (found == nullptr && live->trackers)
+      found = find(kTrackers, name);
+    if (found == nullptr && live->hand_tracking)
+      found = find(kHandTracking, name);
     if (found == nullptr)
       return XR_ERROR_FUNCTION_UNSUPPORTED;  // normal: an application probes for functions
     *function = found;

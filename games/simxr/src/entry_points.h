@@ -82,6 +82,13 @@
   X(xrSetSimulatedPatientSceneEGOREACH) \
   X(xrGetSimulatedPatientAnswerEGOREACH)
 
+#define SIMXR_TRACKER_FUNCTIONS(X) X(xrEnumerateViveTrackerPathsHTCX)
+
+#define SIMXR_HAND_TRACKING_FUNCTIONS(X) \
+  X(xrCreateHandTrackerEXT)              \
+  X(xrDestroyHandTrackerEXT)             \
+  X(xrLocateHandJointsEXT)
+
 namespace egoreach::simxr::api {
 
 #define SIMXR_DECLARE(name) std::remove_pointer_t<PFN_##name> name;
@@ -89,6 +96,8 @@ SIMXR_GLOBAL_FUNCTIONS(SIMXR_DECLARE)
 SIMXR_CORE_FUNCTIONS(SIMXR_DECLARE)
 SIMXR_OPENGL_FUNCTIONS(SIMXR_DECLARE)
 SIMXR_PATIENT_FUNCTIONS(SIMXR_DECLARE)
+SIMXR_TRACKER_FUNCTIONS(SIMXR_DECLARE)
+SIMXR_HAND_TRACKING_FUNCTIONS(SIMXR_DECLARE)
 #undef SIMXR_DECLARE
 
 }  // namespace egoreach::simxr::api

@@ -114,15 +114,52 @@ bool session_context_current(const Session& session) {
          glXGetCurrentContext() == static_cast<GLXContext>(session.glx_context);
 }
 
-std::vector<std::int64_t> swapchain_formats() {
-  // The runtime's preference first. No sRGB format: hello_xr accepts none (SPEC section 8).
-  return {GL_RGBA8,
-          GL_RGB10_A2,
-          GL_RGBA16F,
-          GL_RGBA8_SNORM,
-          GL_DEPTH_COMPONENT32F,
-          GL_DEPTH_COMPONENT24,
-          GL_DEPTH_COMPONENT16};
+namespace {
+
+struct NamedFormat {
+  std::string_view name;
+  std::int64_t format;
+  bool listed_by_default;
+};
+#define SIMXR_FORMAT(name, by_default) \
+  NamedFormat {                        \
+#name, name, by_default            \
+  }
+constexpr NamedFormat kFormats[] = {
+    SIMXR_FORMAT(GL_RGBA8, true),
+    SIMXR_FORMAT(GL_RGB10_A2, true),
+    SIMXR_FORMAT(GL_RGBA16F, true),
+    SIMXR_FORMAT(GL_RGBA8_SNORM, true),
+    SIMXR_FORMAT(GL_DEPTH_COMPONENT32F, true),
+    SIMXR_FORMAT(GL_DEPTH_COMPONENT24, true),
+    SIMXR_FORMAT(GL_DEPTH_COMPONENT16, true),
+    SIMXR_FORMAT(GL_SRGB8_ALPHA8, false),
+    SIMXR_FORMAT(GL_SRGB8, false),
+};
+#undef SIMXR_FORMAT
+
+}  // namespace
+
+std::vector<std::int64_t> default_swapchain_formats() {
+  std::vector<std::int64_t> list;
+  for (const NamedFormat& f : kFormats)
+    if (f.listed_by_default)
+      list.push_back(f.format);
+  return list;
+}
+
+std::optional<std::int64_t> swapchain_format_named(std::string_view name) {
+  for (const NamedFormat& f : kFormats)
+    if (f.name == name)
+      return f.format;
+  return std::nullopt;
+}
+
+std::string swapchain_format_names() {
+  std::string names;
+  for (const NamedFormat& f : kFormats)
+    names += (names.empty() ? "" : ", ") + std::string(f.name);
+  return names;
 }
 
 bool is_depth_format(std::int64_t format) {

@@ -6,7 +6,9 @@
 // thread would be an X error.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <openxr/openxr.h>
@@ -19,8 +21,12 @@ struct Swapchain;
 // True when the session's context is current on this thread.
 bool session_context_current(const Session& session);
 
-// OpenGL names and formats of the colour and depth formats the runtime offers.
-std::vector<std::int64_t> swapchain_formats();
+// The colour and depth formats the runtime can make (GL internal formats), by their GL
+// names ("GL_SRGB8_ALPHA8"). The default list, in the runtime's preference, has no sRGB
+// format (hello_xr accepts none); EGOREACH_SIMXR_SWAPCHAIN_FORMATS lists any of them.
+std::vector<std::int64_t> default_swapchain_formats();
+std::optional<std::int64_t> swapchain_format_named(std::string_view name);
+std::string swapchain_format_names();  // every name, comma-separated
 bool is_depth_format(std::int64_t format);
 
 // Creates the swapchain's textures in the current context (every level of every image, the

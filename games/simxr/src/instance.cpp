@@ -1,15 +1,18 @@
 // The instance: extensions, creation and destruction (which joins the runtime's threads, as
 // the loader unloads the library right after), properties, events, strings and paths.
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+#include <vector>
 
 #include <openxr/openxr_reflection.h>
 
 #include "api.h"
 #include "entry_points.h"
 #include "runtime.h"
+#include "vive_trackers.h"
 
 namespace egoreach::simxr::api {
 namespace {
@@ -23,7 +26,28 @@ constexpr Extension kExtensions[] = {
     {XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_composition_layer_depth_SPEC_VERSION},
     {XR_EGOREACH_SIMULATED_PATIENT_EXTENSION_NAME, XR_EGOREACH_simulated_patient_SPEC_VERSION},
+    {XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME,
+     XR_HTCX_vive_tracker_interaction_SPEC_VERSION},
+    {XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_EXT_hand_tracking_SPEC_VERSION},
 };
+
+// The extensions offered with these settings: the device extensions only when their devices
+// are simulated (so a session without them runs the client's paths for a headset that has
+// none).
+std::vector<Extension> offered_extensions(const Settings* settings) {
+  std::vector<Extension> offered;
+  for (const Extension& e : kExtensions) {
+    const std::string_view name(e.name);
+    if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME &&
+        (settings == nullptr || !settings->any_tracker()))
+      continue;
+    if (name == XR_EXT_HAND_TRACKING_EXTENSION_NAME &&
+        (settings == nullptr || !settings->hand_tracking))
+      continue;
+    offered.push_back(e);
+  }
+  return offered;
+}
 
 void copy_name(char* out, std::size_t size, std::string_view name) {
   const std::size_t n = std::min(name.size(), size - 1);
@@ -53,12 +77,16 @@ XrResult xrEnumerateInstanceExtensionProperties(const char* layer_name, uint32_t
   return guarded(__func__, [&, where = __func__]() -> XrResult {
     if (layer_name != nullptr)
       return fail(XR_ERROR_API_LAYER_NOT_PRESENT, where, "the runtime has no layers");
-    return two_call(where, capacity, count, properties, std::size(kExtensions),
-                    [](XrExtensionProperties& p, std::uint32_t i) {
+    // Malformed settings offer the base extensions; xrCreateInstance then says what is wrong.
+    const auto settings = read_settings([](const char* name) { return std::getenv(name); });
+    const std::vector<Extension> offered =
+        offered_extensions(settings ? &settings.value() : nullptr);
+    return two_call(where, capacity, count, properties, static_cast<std::uint32_t>(offered.size()),
+                    [&](XrExtensionProperties& p, std::uint32_t i) {
                       if (p.type != XR_TYPE_EXTENSION_PROPERTIES)
                         return false;
-                      copy_name(p.extensionName, sizeof p.extensionName, kExtensions[i].name);
-                      p.extensionVersion = kExtensions[i].version;
+                      copy_name(p.extensionName, sizeof p.extensionName, offered[i].name);
+                      p.extensionVersion = offered[i].version;
                       return true;
                     });
   });
@@ -82,12 +110,21 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance
       return fail(XR_ERROR_VALIDATION_FAILURE, where, "createFlags must be 0");
     auto created = std::make_unique<Instance>();
     created->application_name = app.applicationName;
+    auto settings = read_settings([](const char* name) { return std::getenv(name); });
+    if (!settings)
+      return fail(XR_ERROR_INITIALIZATION_FAILED, where, settings.error());
+    created->settings = std::move(settings).value();
+    const std::vector<Extension> offered = offered_extensions(&created->settings);
     for (std::uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
       const char* name =
           info->enabledExtensionNames != nullptr ? info->enabledExtensionNames[i] : nullptr;
       if (name == nullptr)
         return fail(XR_ERROR_VALIDATION_FAILURE, where, "null extension name");
       const std::string_view n(name);
+      if (std::none_of(offered.begin(), offered.end(),
+                       [&](const Extension& e) { return n == e.name; }))
+        return fail(XR_ERROR_EXTENSION_NOT_PRESENT, where,
+                    "extension " + std::string(n) + " is not offered (see its setting)");
       if (n == XR_KHR_OPENGL_ENABLE_EXTENSION_NAME)
         created->opengl = true;
       else if (n == XR_MND_HEADLESS_EXTENSION_NAME)
@@ -96,18 +133,18 @@ XrResult xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance
         created->depth_layers = true;
       else if (n == XR_EGOREACH_SIMULATED_PATIENT_EXTENSION_NAME)
         created->patient = true;
+      else if (n == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME)
+        created->trackers = true;
       else
-        return fail(XR_ERROR_EXTENSION_NOT_PRESENT, where, "unknown extension " + std::string(n));
+        created->hand_tracking = true;
     }
-    auto settings = read_settings([](const char* name) { return std::getenv(name); });
-    if (!settings)
-      return fail(XR_ERROR_INITIALIZATION_FAILED, where, settings.error());
-    created->settings = std::move(settings).value();
     // A motion file that cannot be read fails here, before the application goes further.
     auto poses = make_pose_source(created->settings);
     if (!poses)
       return fail(XR_ERROR_INITIALIZATION_FAILED, where, poses.error());
     created->spare_poses = std::move(poses).value();
+    if (created->trackers)
+      connect_trackers(*created);
 
     std::lock_guard lock(runtime().mutex);
     Runtime& rt = runtime();

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include <openxr/openxr.h>
+
 namespace egoreach::simxr {
 namespace {
 
@@ -173,7 +175,31 @@ constexpr std::array<ProfileComponent, 24> kValveIndexControllerComponents = {{
     {"", "/output/haptic", kVibration},
 }};
 
-constexpr std::array<InteractionProfile, 9> kProfiles = {{
+// XR_HTCX_vive_tracker_interaction revision 1: every role a tracker can be given.
+constexpr std::array<std::string_view, 13> kViveTrackerUsers = {
+    "/user/vive_tracker_htcx/role/handheld_object", "/user/vive_tracker_htcx/role/left_foot",
+    "/user/vive_tracker_htcx/role/right_foot",      "/user/vive_tracker_htcx/role/left_shoulder",
+    "/user/vive_tracker_htcx/role/right_shoulder",  "/user/vive_tracker_htcx/role/left_elbow",
+    "/user/vive_tracker_htcx/role/right_elbow",     "/user/vive_tracker_htcx/role/left_knee",
+    "/user/vive_tracker_htcx/role/right_knee",      "/user/vive_tracker_htcx/role/waist",
+    "/user/vive_tracker_htcx/role/chest",           "/user/vive_tracker_htcx/role/camera",
+    "/user/vive_tracker_htcx/role/keyboard"};
+constexpr std::array<ProfileComponent, 12> kViveTrackerComponents = {{
+    {"", "/input/system/click", kBoolean},
+    {"", "/input/menu/click", kBoolean},
+    {"", "/input/trigger/click", kBoolean},
+    {"", "/input/squeeze/click", kBoolean},
+    {"", "/input/trigger/value", kFloat},
+    {"", "/input/trackpad", kVector2f},
+    {"", "/input/trackpad/x", kFloat},
+    {"", "/input/trackpad/y", kFloat},
+    {"", "/input/trackpad/click", kBoolean},
+    {"", "/input/trackpad/touch", kBoolean},
+    {"", "/input/grip/pose", kPose},
+    {"", "/output/haptic", kVibration},
+}};
+
+constexpr std::array<InteractionProfile, 10> kProfiles = {{
     {"/interaction_profiles/khr/simple_controller", kKhrSimpleControllerUsers,
      kKhrSimpleControllerComponents},
     {"/interaction_profiles/google/daydream_controller", kGoogleDaydreamControllerUsers,
@@ -191,6 +217,8 @@ constexpr std::array<InteractionProfile, 9> kProfiles = {{
      kOculusTouchControllerComponents},
     {"/interaction_profiles/valve/index_controller", kValveIndexControllerUsers,
      kValveIndexControllerComponents},
+    {kViveTrackerProfile, kViveTrackerUsers, kViveTrackerComponents,
+     XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME},
 }};
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
 // The interaction profiles the runtime accepts suggested bindings for: every profile of
-// OpenXR 1.0, with its user paths and components, so that a binding the specification does
-// not define is refused (XR_ERROR_PATH_UNSUPPORTED) and one it defines is accepted.
+// OpenXR 1.0 and the Vive tracker's (XR_HTCX_vive_tracker_interaction, only when the
+// instance enabled it), with its user paths and components, so that a binding the
+// specification does not define is refused (XR_ERROR_PATH_UNSUPPORTED) and one it defines
+// is accepted.
 
 #include <optional>
 #include <span>
@@ -21,7 +23,11 @@ struct InteractionProfile {
   std::string_view path;  // e.g. "/interaction_profiles/khr/simple_controller"
   std::span<const std::string_view> user_paths;
   std::span<const ProfileComponent> components;
+  std::string_view extension = {};  // the extension that defines it; empty: OpenXR 1.0
 };
+
+inline constexpr std::string_view kViveTrackerProfile =
+    "/interaction_profiles/htc/vive_tracker_htcx";
 
 std::span<const InteractionProfile> interaction_profiles();
 const InteractionProfile* find_interaction_profile(std::string_view path);

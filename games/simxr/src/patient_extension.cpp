@@ -44,8 +44,8 @@ XrResult xrSetSimulatedPatientSceneEGOREACH(XrSession session,
       const Instance& instance = *runtime().instance;
       if (instance.paths.find(scene->reachingHand) == nullptr)
         return fail(XR_ERROR_PATH_INVALID, where, "unknown reachingHand path");
-      const int hand = hand_index(instance, scene->reachingHand);
-      if (hand < 0)
+      const int hand = device_index(instance, scene->reachingHand);
+      if (hand < 0 || is_tracker_device(hand))
         return fail(XR_ERROR_PATH_UNSUPPORTED, where,
                     "reachingHand must be /user/hand/left or /user/hand/right");
       seen.hand = hand == 0 ? task::Handedness::kLeft : task::Handedness::kRight;

@@ -14,11 +14,16 @@
 namespace egoreach::simxr {
 namespace {
 
-// Derives the devices from a body pose, with the headset's mounts for its skeleton.
+// Derives the devices from a body pose, with the headset's mounts for its skeleton: the
+// trackers the settings wear, the hands' joints when hand tracking is on.
 class DeviceDeriver {
  public:
-  static Result<DeviceDeriver> make(const Skeleton& skeleton, const Pose& reference) {
-    auto model = tracking::make_headset_model(skeleton, reference);
+  static Result<DeviceDeriver> make(const Skeleton& skeleton, const Pose& reference,
+                                    const Settings& settings) {
+    tracking::HeadsetOptions options;
+    options.trackers = settings.trackers;
+    options.hand_tracking = settings.hand_tracking;
+    auto model = tracking::make_headset_model(skeleton, reference, options);
     if (!model)
       return Error{model.error()};
     DeviceDeriver d;
@@ -40,7 +45,8 @@ class DeviceDeriver {
 // a session longer than the recording keeps moving (and a test can compute the frame).
 class BvhReplay final : public PoseSource {
  public:
-  static Result<std::unique_ptr<PoseSource>> make(const std::string& path) {
+  static Result<std::unique_ptr<PoseSource>> make(const std::string& path,
+                                                  const Settings& settings) {
     auto motion = read_bvh_file(path);
     if (!motion)
       return Error{motion.error()};
@@ -50,7 +56,7 @@ class BvhReplay final : public PoseSource {
     const Skeleton& skeleton = replay->motion_.skeleton;
     // The mounts are read in the first frame, as `egoreach-cli track` reads them: a rig's rest
     // pose need not be upright (the mocap rig's is not).
-    auto deriver = DeviceDeriver::make(skeleton, replay->motion_.pose_at(0));
+    auto deriver = DeviceDeriver::make(skeleton, replay->motion_.pose_at(0), settings);
     if (!deriver)
       return make_error(path + ": " + deriver.error());
     replay->deriver_ = std::move(deriver).value();
@@ -180,7 +186,7 @@ class ScriptedPatient final : public PoseSource {
     subject_ = std::move(subject).value();
     pose_ = make_rest_pose(subject_->skeleton());
     subject_->patient().pose_at(0.0, pose_);  // seated, arms hanging: the mounts' reference
-    auto deriver = DeviceDeriver::make(subject_->skeleton(), pose_);
+    auto deriver = DeviceDeriver::make(subject_->skeleton(), pose_, settings_);
     if (!deriver)
       return Error{"the scripted patient's headset: " + deriver.error()};
     deriver_ = std::move(deriver).value();
@@ -236,7 +242,7 @@ class ScriptedPatient final : public PoseSource {
 
 Result<std::unique_ptr<PoseSource>> make_pose_source(const Settings& settings) {
   if (settings.motion_bvh) {
-    auto replay = BvhReplay::make(*settings.motion_bvh);
+    auto replay = BvhReplay::make(*settings.motion_bvh, settings);
     if (!replay)
       return Error{"EGOREACH_SIMXR_MOTION: " + replay.error()};
     return replay;

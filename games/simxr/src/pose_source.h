@@ -3,7 +3,8 @@
 // (EGOREACH_SIMXR_MOTION), or a scripted seated patient (core's simulated patient on the
 // default humanoid) who reaches for the targets the application describes through
 // XR_EGOREACH_simulated_patient and answers the detection question. Both turn a body pose
-// into what a headset reports with core's derive_tracked_devices.
+// into what a headset reports with core's derive_tracked_devices (with the trackers and hand
+// joints the settings ask for).
 // Units: seconds of the session clock, metres; frame: world = STAGE.
 
 #include <array>

@@ -74,6 +74,8 @@ void destroy_session_objects(std::uint64_t session_handle) {
   if (session == nullptr)
     return;
   rt.spaces.erase_if([&](const Space& space) { return space.session == session_handle; });
+  rt.hand_trackers.erase_if(
+      [&](const HandTracker& tracker) { return tracker.session == session_handle; });
   rt.swapchains.erase_if([&](Swapchain& swapchain) {
     if (swapchain.session != session_handle)
       return false;

@@ -20,6 +20,7 @@
 
 #include <openxr/openxr.h>
 
+#include "device_paths.h"
 #include "egoreach/core/skeleton/pose.h"
 #include "frame_timing.h"
 #include "haptics_log.h"
@@ -66,9 +67,9 @@ struct ActionData {
   std::string name, localized_name;
   XrActionType type = XR_ACTION_TYPE_BOOLEAN_INPUT;
   std::vector<XrPath> subaction_paths;
-  // Components bound in the session's interaction profile, per hand (0 left, 1 right), set
+  // Components bound in the session's interaction profiles, per device (device_paths.h), set
   // when the action sets are attached.
-  std::array<std::vector<std::string>, 2> bound;
+  std::array<std::vector<std::string>, kDeviceCount> bound;
   struct State {
     bool active = false;
     bool boolean = false;
@@ -76,7 +77,7 @@ struct ActionData {
     bool changed = false;
     XrTime last_change = 0;
   };
-  std::array<State, 2> state{};  // as of the last xrSyncActions
+  std::array<State, kDeviceCount> state{};  // as of the last xrSyncActions
 };
 
 struct ActionSet {
@@ -140,6 +141,7 @@ struct Session {
   // Input.
   std::vector<std::uint64_t> attached_sets;  // action set handles
   std::string profile;                       // the interaction profile chosen for the hands
+  bool trackers_bound = false;               // the tracker profile's bindings are in use
   std::unique_ptr<PoseSource> poses;
   std::optional<RigidTransform> local_in_stage;  // LOCAL's origin, fixed at the first sample
   // The OpenGL binding's context, made current around the runtime's own GL calls.
@@ -148,9 +150,16 @@ struct Session {
   void* glx_context = nullptr;
 };
 
+// An XR_EXT_hand_tracking hand tracker.
+struct HandTracker {
+  std::uint64_t session = 0;
+  int hand = 0;  // tracking::kLeft or kRight
+};
+
 struct Instance {
   std::string application_name;
   bool opengl = false, headless = false, depth_layers = false, patient = false;  // extensions
+  bool trackers = false, hand_tracking = false;
   bool graphics_requirements_queried = false;
   PathTable paths;
   std::deque<XrEventDataBuffer> events;
@@ -158,6 +167,10 @@ struct Instance {
   bool any_attached = false;
   Settings settings;
   std::unique_ptr<PoseSource> spare_poses;  // made with the instance, for its first session
+  // The connected trackers' paths (XR_HTCX_vive_tracker_interaction), in role order; their
+  // connection events point here, so the array lives as long as the instance.
+  std::array<XrViveTrackerPathsHTCX, tracking::kTrackerRoleCount> tracker_paths{};
+  std::uint32_t connected_trackers = 0;
 };
 
 struct Runtime {
@@ -170,6 +183,7 @@ struct Runtime {
   HandleTable<Swapchain> swapchains;
   HandleTable<ActionSet> action_sets;
   HandleTable<Action> actions;
+  HandleTable<HandTracker> hand_trackers;
   std::unique_ptr<ImageDump> dump;          // the PNG writer thread, when dumping
   std::unique_ptr<HapticsLog> haptics_log;  // when logging
 };

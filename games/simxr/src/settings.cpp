@@ -1,8 +1,11 @@
 #include "settings.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string_view>
+
+#include "gl_context.h"
 
 namespace egoreach::simxr {
 namespace {
@@ -83,7 +86,54 @@ std::optional<std::string> path(const Environment& env, const char* name) {
   return std::string(text);
 }
 
+// The comma-separated items of `text` (empty items kept, so that "a,,b" is refused).
+std::vector<std::string_view> split_list(std::string_view text) {
+  std::vector<std::string_view> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(
+        text.substr(start, comma == std::string_view::npos ? text.npos : comma - start));
+    if (comma == std::string_view::npos)
+      return items;
+    start = comma + 1;
+  }
+}
+
+Status trackers(const char* text, std::array<bool, tracking::kTrackerRoleCount>& worn) {
+  constexpr const char* kName = "EGOREACH_SIMXR_TRACKERS";
+  constexpr std::string_view kExpected =
+      "a comma-separated list of left_elbow, right_elbow, chest and waist, each once";
+  for (const std::string_view item : split_list(text)) {
+    int found = -1;
+    for (int role = 0; role < tracking::kTrackerRoleCount; ++role)
+      if (item == tracking::tracker_role_name(static_cast<tracking::TrackerRole>(role)))
+        found = role;
+    if (found < 0 || worn[static_cast<std::size_t>(found)])
+      return bad(kName, text, kExpected);
+    worn[static_cast<std::size_t>(found)] = true;
+  }
+  return {};
+}
+
+Result<std::vector<std::int64_t>> formats(const char* text) {
+  constexpr const char* kName = "EGOREACH_SIMXR_SWAPCHAIN_FORMATS";
+  std::vector<std::int64_t> list;
+  for (const std::string_view item : split_list(text)) {
+    const std::optional<std::int64_t> format = swapchain_format_named(item);
+    if (!format || std::find(list.begin(), list.end(), *format) != list.end())
+      return bad(kName, text,
+                 "a comma-separated list of distinct formats among " + swapchain_format_names());
+    list.push_back(*format);
+  }
+  return list;
+}
+
 }  // namespace
+
+bool Settings::any_tracker() const {
+  return std::find(trackers.begin(), trackers.end(), true) != trackers.end();
+}
 
 Result<Settings> read_settings(const Environment& env) {
   Settings s;
@@ -142,6 +192,23 @@ Result<Settings> read_settings(const Environment& env) {
       return bad("EGOREACH_SIMXR_EYE_SIZE", size, "WIDTHxHEIGHT, each from 16 to 4096 pixels");
     s.eye_width = *w;
     s.eye_height = *h;
+  }
+  if (const char* text = env("EGOREACH_SIMXR_TRACKERS"); text != nullptr && *text != '\0') {
+    if (Status worn = trackers(text, s.trackers); !worn)
+      return Error{worn.error()};
+  }
+  if (const char* text = env("EGOREACH_SIMXR_HAND_TRACKING")) {
+    const std::string_view value(text);
+    if (value != "0" && value != "1")
+      return bad("EGOREACH_SIMXR_HAND_TRACKING", value, "0 or 1");
+    s.hand_tracking = value == "1";
+  }
+  s.swapchain_formats = default_swapchain_formats();
+  if (const char* text = env("EGOREACH_SIMXR_SWAPCHAIN_FORMATS")) {
+    auto listed = formats(text);
+    if (!listed)
+      return Error{listed.error()};
+    s.swapchain_formats = std::move(listed).value();
   }
   return s;
 }

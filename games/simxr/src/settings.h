@@ -4,13 +4,16 @@
 // the variable, so a test never runs on a setting it did not mean.
 // Units: seconds, metres, dB, Hz, pixels.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "egoreach/core/result.h"
 #include "egoreach/core/task/thesis_targets.h"
+#include "egoreach/core/tracking/tracked_devices.h"
 
 namespace egoreach::simxr {
 
@@ -40,6 +43,15 @@ struct Settings {
   task::Handedness hand = task::Handedness::kRight;  // EGOREACH_SIMXR_HAND
   float patient_height_m = 1.70f;                    // EGOREACH_SIMXR_PATIENT_HEIGHT_M
   std::uint64_t seed = 1;                            // EGOREACH_SIMXR_SEED
+  // Vive trackers worn (XR_HTCX_vive_tracker_interaction is offered when any is), by role:
+  // EGOREACH_SIMXR_TRACKERS=left_elbow,right_elbow,chest,waist (any of them, comma-separated).
+  std::array<bool, tracking::kTrackerRoleCount> trackers{};
+  bool hand_tracking = false;  // EGOREACH_SIMXR_HAND_TRACKING=1: XR_EXT_hand_tracking offered
+  // What xrEnumerateSwapchainFormats lists, in order (GL internal formats):
+  // EGOREACH_SIMXR_SWAPCHAIN_FORMATS=GL_SRGB8_ALPHA8,GL_RGBA8,... (default_swapchain_formats()).
+  std::vector<std::int64_t> swapchain_formats;
+
+  bool any_tracker() const;
 };
 
 // The variables' value or nullptr; std::getenv in the runtime, a map in tests.

@@ -42,23 +42,16 @@ const DeviceSample& sample_devices(Session& session, XrTime time) {
   return session.poses->sample(session_seconds(session, time));
 }
 
-int hand_index(const Instance& instance, XrPath path) {
-  const std::string* text = instance.paths.find(path);
-  if (text == nullptr)
-    return -1;
-  if (*text == "/user/hand/left")
-    return 0;
-  if (*text == "/user/hand/right")
-    return 1;
-  return -1;
-}
-
-std::optional<RigidTransform> device_pose(const DeviceSample& sample, int hand,
+std::optional<RigidTransform> device_pose(const DeviceSample& sample, int device,
                                           const std::string& component) {
+  if (is_tracker_device(device))
+    return component == "/input/grip/pose"
+               ? to_transform(sample.devices.tracker(tracker_role(device)))
+               : std::nullopt;
   if (component == "/input/grip/pose")
-    return to_transform(sample.devices.grip[static_cast<std::size_t>(hand)]);
+    return to_transform(sample.devices.grip[static_cast<std::size_t>(device)]);
   if (component == "/input/aim/pose")
-    return to_transform(sample.devices.aim[static_cast<std::size_t>(hand)]);
+    return to_transform(sample.devices.aim[static_cast<std::size_t>(device)]);
   return std::nullopt;
 }
 
@@ -77,20 +70,20 @@ std::optional<RigidTransform> locate_in_stage(Session& session, const Space& spa
       }
     }
   }
-  // An action space: located while its action is active (bound, focused), from the hand
-  // its subaction path names, or the first bound hand.
+  // An action space: located while its action is active (bound, focused), from the device
+  // its subaction path names, or the first bound device.
   if (session.queued_state != XR_SESSION_STATE_FOCUSED || space.action == nullptr)
     return std::nullopt;
   const Instance& instance = *runtime().instance;
   const int wanted =
-      space.subaction_path == XR_NULL_PATH ? -1 : hand_index(instance, space.subaction_path);
-  for (int hand = 0; hand < 2; ++hand) {
-    if (wanted >= 0 && hand != wanted)
+      space.subaction_path == XR_NULL_PATH ? -1 : device_index(instance, space.subaction_path);
+  for (int device = 0; device < kDeviceCount; ++device) {
+    if (wanted >= 0 && device != wanted)
       continue;
-    const auto& bound = space.action->bound[static_cast<std::size_t>(hand)];
+    const auto& bound = space.action->bound[static_cast<std::size_t>(device)];
     if (bound.empty())
       continue;
-    const auto pose = device_pose(sample_devices(session, time), hand, bound.front());
+    const auto pose = device_pose(sample_devices(session, time), device, bound.front());
     if (!pose)
       return std::nullopt;
     return compose(*pose, space.pose_in_parent);

@@ -4,7 +4,7 @@
 // patient's chair stands. LOCAL has its origin at the head's position when the session was
 // created, its -Z along the head's forward direction then, turned about Y only. VIEW follows
 // the head (between the eyes). An action space follows its pose action's bound component
-// (grip or aim) while the action is active.
+// (grip or aim, or a tracker's grip) while the action is active.
 
 #include <optional>
 
@@ -26,12 +26,9 @@ const DeviceSample& sample_devices(Session& session, XrTime time);
 // action, an untracked device).
 std::optional<RigidTransform> locate_in_stage(Session& session, const Space& space, XrTime time);
 
-// The pose a pose action reads for one hand (0 left, 1 right) from the devices, by the
-// component it is bound to ("/input/grip/pose" or "/input/aim/pose").
-std::optional<RigidTransform> device_pose(const DeviceSample& sample, int hand,
+// The pose a pose action reads for one device (device_paths.h), by the component it is
+// bound to ("/input/grip/pose" or, on a controller, "/input/aim/pose").
+std::optional<RigidTransform> device_pose(const DeviceSample& sample, int device,
                                           const std::string& component);
-
-// 0 for /user/hand/left, 1 for /user/hand/right, -1 for another path.
-int hand_index(const Instance& instance, XrPath path);
 
 }  // namespace egoreach::simxr

@@ -36,8 +36,9 @@ XrResult xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint3
     if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
     // A headless session has no swapchains: it enumerates none (XR_MND_headless).
-    const std::vector<std::int64_t> list =
-        s->graphics == Graphics::kHeadless ? std::vector<std::int64_t>{} : swapchain_formats();
+    const std::vector<std::int64_t> list = s->graphics == Graphics::kHeadless
+                                               ? std::vector<std::int64_t>{}
+                                               : runtime().instance->settings.swapchain_formats;
     return two_call(where, capacity, count, formats, static_cast<std::uint32_t>(list.size()),
                     [&](int64_t& format, std::uint32_t i) {
                       format = list[i];
@@ -58,7 +59,7 @@ XrResult xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info,
     if (s->graphics == Graphics::kHeadless)
       return fail(XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED, where,
                   "a headless session has no swapchain formats");
-    const auto formats = swapchain_formats();
+    const auto& formats = runtime().instance->settings.swapchain_formats;
     if (std::find(formats.begin(), formats.end(), info->format) == formats.end())
       return fail(XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED, where,
                   "format " + std::to_string(info->format) +

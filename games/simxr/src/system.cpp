@@ -7,6 +7,7 @@
 
 #include "api.h"
 #include "entry_points.h"
+#include "hand_tracking.h"
 #include "runtime.h"
 
 namespace egoreach::simxr {
@@ -74,10 +75,12 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system,
                                XrSystemProperties* properties) {
   return guarded(__func__, [&, where = __func__]() -> XrResult {
     std::lock_guard lock(runtime().mutex);
-    if (const XrResult r = check_system(where, instance, system); XR_FAILED(r))
+    Instance* live = nullptr;
+    if (const XrResult r = check_system(where, instance, system, &live); XR_FAILED(r))
       return r;
     if (!has_type(properties, XR_TYPE_SYSTEM_PROPERTIES))
       return fail(XR_ERROR_VALIDATION_FAILURE, where, "not an XrSystemProperties");
+    fill_hand_tracking_properties(*live, *properties);
     properties->systemId = kSystemId;
     properties->vendorId = 0;
     std::strncpy(properties->systemName, "EgoReach simulated headset",

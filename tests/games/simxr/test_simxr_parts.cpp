@@ -17,6 +17,7 @@
 
 #include "entry_points.h"
 #include "frame_timing.h"
+#include "gl_context.h"
 #include "interaction_profiles.h"
 #include "paths.h"
 #include "png_writer.h"
@@ -71,6 +72,29 @@ class TestSimxrParts : public QObject {
     QCOMPARE(s.value().eye_height, 480u);
     QVERIFY(s.value().hand == task::Handedness::kLeft);
     QCOMPARE(s.value().patient_height_m, 1.55f);
+    // No device extension and the linear formats by default.
+    QVERIFY(!defaults.value().any_tracker() && !defaults.value().hand_tracking);
+    QVERIFY(defaults.value().swapchain_formats == default_swapchain_formats());
+    QVERIFY(std::find(defaults.value().swapchain_formats.begin(),
+                      defaults.value().swapchain_formats.end(),
+                      *swapchain_format_named("GL_SRGB8_ALPHA8")) ==
+            defaults.value().swapchain_formats.end());
+    auto devices = read({{"EGOREACH_SIMXR_TRACKERS", "waist,left_elbow"},
+                         {"EGOREACH_SIMXR_HAND_TRACKING", "1"},
+                         {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_RGBA8,GL_SRGB8_ALPHA8"}});
+    QVERIFY2(devices.ok(), devices.ok() ? "" : devices.error().c_str());
+    QVERIFY((devices.value().trackers == std::array<bool, 4>{true, false, false, true}));
+    QVERIFY(devices.value().any_tracker() && devices.value().hand_tracking);
+    // The order given, as GL's values (glcorearb.h: GL_RGBA8 0x8058, GL_SRGB8_ALPHA8 0x8C43).
+    QVERIFY((devices.value().swapchain_formats == std::vector<std::int64_t>{0x8058, 0x8C43}));
+    auto all = read({{"EGOREACH_SIMXR_TRACKERS", "left_elbow,right_elbow,chest,waist"},
+                     {"EGOREACH_SIMXR_HAND_TRACKING", "0"},
+                     {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_SRGB8_ALPHA8"}});
+    QVERIFY(all.ok());
+    QVERIFY((all.value().trackers == std::array<bool, 4>{true, true, true, true}));
+    QVERIFY(!all.value().hand_tracking);
+    QVERIFY((all.value().swapchain_formats == std::vector<std::int64_t>{0x8C43}));
+    QVERIFY(!read({{"EGOREACH_SIMXR_TRACKERS", ""}}).value().any_tracker());
     for (const auto& [text, kind] : std::vector<std::pair<std::string, AnswerPolicy::Kind>>{
              {"yes", AnswerPolicy::Kind::kYes},
              {"no", AnswerPolicy::Kind::kNo},
@@ -97,7 +121,18 @@ class TestSimxrParts : public QObject {
         {"EGOREACH_SIMXR_EYE_SIZE", "8x8"},
         {"EGOREACH_SIMXR_EYE_SIZE", "5000x100"},
         {"EGOREACH_SIMXR_HAND", "both"},
-        {"EGOREACH_SIMXR_PATIENT_HEIGHT_M", "3"}};
+        {"EGOREACH_SIMXR_PATIENT_HEIGHT_M", "3"},
+        {"EGOREACH_SIMXR_TRACKERS", "left_knee"},
+        {"EGOREACH_SIMXR_TRACKERS", "chest,chest"},
+        {"EGOREACH_SIMXR_TRACKERS", "chest,"},
+        {"EGOREACH_SIMXR_TRACKERS", "Chest"},
+        {"EGOREACH_SIMXR_HAND_TRACKING", "yes"},
+        {"EGOREACH_SIMXR_HAND_TRACKING", ""},
+        {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", ""},
+        {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_RGBA8,GL_RGBA8"},
+        {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_RGBA8,,GL_RGBA16F"},
+        {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_BGRA8"},
+        {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "32856"}};
     for (const auto& [name, value] : bad) {
       auto s = read({{name, value}});
       QVERIFY2(!s.ok(), qPrintable(QString::fromStdString(name + "=" + value)));
@@ -231,7 +266,7 @@ class TestSimxrParts : public QObject {
   }
 
   void every_profile_component_binds() {
-    QCOMPARE(interaction_profiles().size(), std::size_t{9});
+    QCOMPARE(interaction_profiles().size(), std::size_t{10});
     for (const InteractionProfile& profile : interaction_profiles()) {
       QVERIFY(find_interaction_profile(profile.path) == &profile);
       for (const ProfileComponent& c : profile.components)
@@ -268,6 +303,19 @@ class TestSimxrParts : public QObject {
       for (const std::string& b : bindings)
         QVERIFY2(resolve_binding(*profile, b), b.c_str());
     }
+    // The Vive tracker's profile (XR_HTCX_vive_tracker_interaction): every role, a grip pose
+    // and no aim pose.
+    const InteractionProfile* tracker = find_interaction_profile(kViveTrackerProfile);
+    QVERIFY(tracker != nullptr && tracker->extension == "XR_HTCX_vive_tracker_interaction");
+    QCOMPARE(tracker->user_paths.size(), std::size_t{13});
+    const auto tracker_grip =
+        resolve_binding(*tracker, "/user/vive_tracker_htcx/role/left_elbow/input/grip/pose");
+    QVERIFY(tracker_grip && tracker_grip->type == ComponentType::kPose &&
+            tracker_grip->user_path == "/user/vive_tracker_htcx/role/left_elbow");
+    QVERIFY(resolve_binding(*tracker, "/user/vive_tracker_htcx/role/keyboard/output/haptic"));
+    QVERIFY(!resolve_binding(*tracker, "/user/vive_tracker_htcx/role/waist/input/aim/pose"));
+    QVERIFY(!resolve_binding(*tracker, "/user/vive_tracker_htcx/role/nose/input/grip/pose"));
+    QVERIFY(!resolve_binding(*tracker, "/user/hand/left/input/grip/pose"));
     // An identifier alone names its component: /input/trigger on the Touch is its value.
     const auto trigger =
         resolve_binding(*find_interaction_profile("/interaction_profiles/oculus/touch_controller"),
