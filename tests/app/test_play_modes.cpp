@@ -1,10 +1,12 @@
 // egoreach-play --xr and --desktop (SPEC section 8) as real processes on a real database,
 // under Xvfb: without an OpenXR runtime or a display they say so, exit non-zero and write
 // nothing; on the simulated runtime (games/simxr) every game plays a short session under the
-// Khronos core validation layer with no message from it, its trials committed with their
-// metrics; the dumped eye images show the active target where it projects, with the hand
-// reaching it, each eye from its own position; a runtime that fails mid-session leaves the
-// committed trials and the session marked interrupted.
+// Khronos core validation layer with no message from it (also with the runtime's Vive
+// trackers, and with its hand tracking), its trials committed with their metrics and one
+// 40 ms haptic pulse on the playing hand per target reached, when it was; the dumped eye images
+// show the active target where it projects, with the hand reaching it, each eye from its own
+// position; a runtime that fails mid-session leaves the committed trials and the session marked
+// interrupted.
 #include <QtTest>
 
 #include <QImage>
@@ -12,6 +14,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <glm/gtc/quaternion.hpp>
@@ -163,17 +166,38 @@ void TestPlayModes::desktop_without_display_writes_nothing() {
 
 void TestPlayModes::every_game_plays_on_the_simulated_runtime_data() {
   QTest::addColumn<QString>("game");
-  QTest::newRow("reaching") << QStringLiteral("reaching");
-  QTest::newRow("self-touch") << QStringLiteral("self-touch");
-  QTest::newRow("calibration") << QStringLiteral("calibration");
+  // The runtime's optional devices: a setting and its value, and what the session's
+  // description then names.
+  QTest::addColumn<QString>("setting");
+  QTest::addColumn<QString>("value");
+  QTest::addColumn<QString>("described");
+  QTest::newRow("reaching") << QStringLiteral("reaching") << QString() << QString() << QString();
+  QTest::newRow("self-touch") << QStringLiteral("self-touch") << QString() << QString()
+                              << QString();
+  QTest::newRow("calibration") << QStringLiteral("calibration") << QString() << QString()
+                               << QString();
+  QTest::newRow("reaching with elbow, chest and waist trackers")
+      << QStringLiteral("reaching") << QStringLiteral("EGOREACH_SIMXR_TRACKERS")
+      << QStringLiteral("left_elbow,right_elbow,chest,waist") << QStringLiteral(", Vive trackers");
+  QTest::newRow("calibration with hand tracking")
+      << QStringLiteral("calibration") << QStringLiteral("EGOREACH_SIMXR_HAND_TRACKING")
+      << QStringLiteral("1") << QStringLiteral(", hand tracking");
 }
 
 void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
   SKIP_WITHOUT_RUNTIME();
   QFETCH(QString, game);
-  const QString validation = dir_.filePath(QStringLiteral("validation-%1.txt").arg(game));
+  QFETCH(QString, setting);
+  QFETCH(QString, value);
+  QFETCH(QString, described);
+  const QString row = QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), '-');
+  const QString validation = dir_.filePath(QStringLiteral("validation-%1.txt").arg(row));
+  const QString haptics = dir_.filePath(QStringLiteral("haptics-%1.log").arg(row));
   QProcessEnvironment env = simulated_runtime(validation);
   env.insert(QStringLiteral("XR_LOADER_DEBUG"), QStringLiteral("info"));  // says the layer loaded
+  env.insert(QStringLiteral("EGOREACH_SIMXR_HAPTICS_LOG"), haptics);
+  if (!setting.isEmpty())
+    env.insert(setting, value);
   // Every calibration trial ends with the detection question, answered on the headset's
   // panel (pointing at Yes or No and pressing select).
   const bool calibration = game == QStringLiteral("calibration");
@@ -193,6 +217,9 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
           .contains(QStringLiteral("succeeded loading layer XR_APILAYER_LUNARG_core_validation")),
       qPrintable(r.out.left(3000)));
   QVERIFY2(r.err.contains(QStringLiteral("eyes 240x264")), qPrintable(r.err.left(3000)));
+  for (const char* device : {", Vive trackers", ", hand tracking"})
+    QVERIFY2(r.err.contains(QString::fromLatin1(device)) == (described == QLatin1String(device)),
+             qPrintable(r.err.left(3000)));
   QFile log(validation);
   const QString messages =
       log.open(QIODevice::ReadOnly) ? QString::fromLocal8Bit(log.readAll()).trimmed() : QString();
@@ -210,7 +237,20 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
   QVERIFY(stored.ok());
   QCOMPARE(stored.value().size(), static_cast<std::size_t>(trials));
   int successes = 0, answered = 0;
+  std::vector<double> reached_s;  // when each target was reached, in order (session clock)
   for (const db::Trial& t : stored.value()) {
+    QVERIFY(t.record.details_json.has_value());
+    const QJsonArray targets =
+        QJsonDocument::fromJson(QByteArray::fromStdString(*t.record.details_json))
+            .object()[QStringLiteral("targets")]
+            .toArray();
+    QVERIFY(!targets.isEmpty());
+    // A sequence's record starts with the point the hand started from, activated as it
+    // is shown: not a target to reach.
+    for (const QJsonValue& target : targets)
+      if (target[QStringLiteral("activated_s")].isDouble() &&
+          target[QStringLiteral("activated_s")] != target[QStringLiteral("shown_s")])
+        reached_s.push_back(target[QStringLiteral("activated_s")].toDouble());
     QVERIFY(t.record.ended_at_ms > t.record.started_at_ms);
     QVERIFY(t.record.gain_db >= -1.0 && t.record.gain_db <= 2.0);
     answered += t.record.detected.has_value() ? 1 : 0;
@@ -228,6 +268,37 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
   // The scripted patient reaches the targets the headset shows it, and answers what it asks.
   QVERIFY2(successes >= 2, qPrintable(QString::number(successes)));
   QCOMPARE(answered, calibration ? trials : 0);
+  // One pulse on the playing (right) hand per target reached (a trial's sequence has
+  // several), of the documented 40 ms, when it was reached: the runtime records every call
+  // (games/simxr/src/haptics_log.h) on its clock, so the pulses are as far apart as the
+  // targets' activations (within two frames).
+  QFile pulses(haptics);
+  QVERIFY(pulses.open(QIODevice::ReadOnly));
+  const QStringList applied =
+      QString::fromUtf8(pulses.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+  static const QRegularExpression kPulse(QStringLiteral(
+      R"(^apply (\d+) target_reached /user/hand/right duration_ns=40000000 frequency_hz=0 amplitude=0.6$)"));
+  std::vector<double> pulse_s;
+  for (const QString& line : applied) {
+    const QRegularExpressionMatch match = kPulse.match(line);
+    QVERIFY2(match.hasMatch(), qPrintable(line));
+    pulse_s.push_back(match.captured(1).toDouble() * 1e-9);
+  }
+  QVERIFY2(pulse_s.size() == reached_s.size() && reached_s.size() >= std::size_t(successes),
+           qPrintable(QStringLiteral("%1 targets reached, %2 successes:\n")
+                          .arg(reached_s.size())
+                          .arg(successes) +
+                      applied.join('\n')));
+  for (std::size_t i = 1; i < pulse_s.size(); ++i) {
+    const double apart_s = pulse_s[i] - pulse_s[i - 1];
+    const double expected_s = reached_s[i] - reached_s[i - 1];
+    QVERIFY2(std::fabs(apart_s - expected_s) < 0.025,
+             qPrintable(QStringLiteral("pulses %1 and %2: %3 s apart, targets %4 s")
+                            .arg(i - 1)
+                            .arg(i)
+                            .arg(apart_s)
+                            .arg(expected_s)));
+  }
 }
 
 void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
