@@ -1,9 +1,9 @@
 // The simulated runtime through Debian's OpenXR loader, driven by a client of the test's own:
 // every part in order (instance, system, headless and OpenGL sessions and their states,
 // actions for the usual profiles, swapchains of real textures, frames, dumps, haptics, the
-// scripted patient, BVH replay) and in misuse, which must return the error codes the
-// specification gives. Runs under xvfb-run; the well-behaved runs go through the Khronos
-// core validation layer, which must report nothing.
+// scripted patient, BVH replay, Vive trackers and hand tracking) and in misuse, which must return
+// the error codes the specification gives. Runs under xvfb-run; the well-behaved runs go through
+// the Khronos core validation layer, which must report nothing.
 #include <QtTest>
 
 #include <dlfcn.h>
@@ -15,9 +15,11 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -1080,6 +1082,332 @@ class TestSimxrClient : public QObject {
     XR_EXPECT(xrDestroyInstance(instance), XR_SUCCESS);
     QVERIFY2(validation_messages(validation).isEmpty(),
              qPrintable(validation_messages(validation)));
+  }
+
+  // The recording's devices, every optional one worn, frame by frame (the runtime reads the
+  // mounts in the first frame).
+  static std::vector<tracking::TrackedDevices> recorded_devices(const BvhMotion& m) {
+    tracking::HeadsetOptions options;
+    options.trackers.fill(true);
+    options.hand_tracking = true;
+    const auto model = tracking::make_headset_model(m.skeleton, m.pose_at(0), options);
+    std::vector<tracking::TrackedDevices> devices;
+    if (!model)
+      return devices;
+    std::vector<RigidTransform> global(static_cast<std::size_t>(m.skeleton.joint_count()));
+    Pose pose = m.pose_at(0);
+    for (int f = 0; f < m.frame_count; ++f) {
+      m.pose_at(f, pose);
+      compute_global_transforms(m.skeleton, pose, global);
+      devices.push_back(tracking::derive_tracked_devices(m.skeleton, global, model.value()));
+    }
+    return devices;
+  }
+
+  void device_extensions_need_their_settings_and_enabling() {
+    // Not offered without their settings: listed nowhere, refused at creation.
+    std::uint32_t count = 0;
+    XR_EXPECT(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr), XR_SUCCESS);
+    std::vector<XrExtensionProperties> listed(count, {XR_TYPE_EXTENSION_PROPERTIES});
+    XR_EXPECT(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, listed.data()),
+              XR_SUCCESS);
+    for (const XrExtensionProperties& e : listed)
+      QVERIFY2(std::strcmp(e.extensionName, XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) != 0 &&
+                   std::strcmp(e.extensionName, XR_EXT_HAND_TRACKING_EXTENSION_NAME) != 0,
+               e.extensionName);
+    XrResult result = XR_SUCCESS;
+    QVERIFY(create_instance({"XR_MND_headless", XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME},
+                            &result) == XR_NULL_HANDLE);
+    QCOMPARE(result, XR_ERROR_EXTENSION_NOT_PRESENT);
+    QVERIFY(create_instance({"XR_MND_headless", XR_EXT_HAND_TRACKING_EXTENSION_NAME}, &result) ==
+            XR_NULL_HANDLE);
+    QCOMPARE(result, XR_ERROR_EXTENSION_NOT_PRESENT);
+
+    // Offered, with their revisions, but not enabled: their functions, profile and paths are
+    // unsupported, and the system property is left alone.
+    ScopedEnvironment env(
+        {{"EGOREACH_SIMXR_TRACKERS", "left_elbow"}, {"EGOREACH_SIMXR_HAND_TRACKING", "1"}});
+    XR_EXPECT(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr), XR_SUCCESS);
+    listed.assign(count, {XR_TYPE_EXTENSION_PROPERTIES});
+    XR_EXPECT(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, listed.data()),
+              XR_SUCCESS);
+    std::map<std::string, std::uint32_t> versions;
+    for (const XrExtensionProperties& e : listed)
+      versions[e.extensionName] = e.extensionVersion;
+    QCOMPARE(versions[XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME], 1u);
+    QCOMPARE(versions[XR_EXT_HAND_TRACKING_EXTENSION_NAME], 4u);
+    XrInstance instance = create_instance({"XR_MND_headless"});
+    QVERIFY(instance != XR_NULL_HANDLE);
+    for (const char* name : {"xrEnumerateViveTrackerPathsHTCX", "xrCreateHandTrackerEXT",
+                             "xrLocateHandJointsEXT", "xrDestroyHandTrackerEXT"}) {
+      PFN_xrVoidFunction function = nullptr;
+      XR_EXPECT(xrGetInstanceProcAddr(instance, name, &function), XR_ERROR_FUNCTION_UNSUPPORTED);
+    }
+    const Actions a = make_actions(instance);
+    XR_EXPECT(suggest(instance, "/interaction_profiles/htc/vive_tracker_htcx",
+                      {{a.grip, "/user/vive_tracker_htcx/role/left_elbow/input/grip/pose"}}),
+              XR_ERROR_PATH_UNSUPPORTED);
+    const XrPath role = path(instance, "/user/vive_tracker_htcx/role/left_elbow");
+    QVERIFY(make_action(a.set, "tracker", XR_ACTION_TYPE_POSE_INPUT,
+                        std::array{role, role}.data()) == XR_NULL_HANDLE);
+    XrSystemProperties properties{XR_TYPE_SYSTEM_PROPERTIES};
+    XrSystemHandTrackingPropertiesEXT hand{XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT};
+    properties.next = &hand;
+    XR_EXPECT(xrGetSystemProperties(instance, hmd_system(instance), &properties), XR_SUCCESS);
+    QCOMPARE(hand.supportsHandTracking, XrBool32{XR_FALSE});
+    XR_EXPECT(xrDestroyInstance(instance), XR_SUCCESS);
+
+    // Enabled: the paths' array must hold XrViveTrackerPathsHTCX.
+    instance =
+        create_instance({"XR_MND_headless", XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME});
+    QVERIFY(instance != XR_NULL_HANDLE);
+    const auto enumerate = instance_function<PFN_xrEnumerateViveTrackerPathsHTCX>(
+        instance, "xrEnumerateViveTrackerPathsHTCX");
+    QVERIFY(enumerate != nullptr);
+    XrViveTrackerPathsHTCX wrong{XR_TYPE_SPACE_LOCATION};
+    XR_EXPECT(enumerate(instance, 1, &count, &wrong), XR_ERROR_VALIDATION_FAILURE);
+    XR_EXPECT(enumerate(instance, 1, nullptr, &wrong), XR_ERROR_VALIDATION_FAILURE);
+    XR_EXPECT(xrDestroyInstance(instance), XR_SUCCESS);
+  }
+
+  void vive_trackers_connect_bind_and_follow_the_replay() {
+    if (!QFile::exists(QString::fromStdString(kMocap)))
+      QSKIP("../shared/mocap is absent");
+    auto motion = read_bvh_file(kMocap);
+    QVERIFY(motion.ok());
+    const std::vector<tracking::TrackedDevices> expected = recorded_devices(motion.value());
+    QVERIFY(!expected.empty());
+    QTemporaryDir dir;
+    const QString validation = dir.filePath("validation.txt");
+    ScopedEnvironment env({{"EGOREACH_SIMXR_MOTION", kMocap},
+                           {"EGOREACH_SIMXR_TRACKERS", "chest,left_elbow"},
+                           {"XR_CORE_VALIDATION_FILE_NAME", validation.toStdString()}});
+    XrInstance instance =
+        create_instance({"XR_MND_headless", XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME},
+                        nullptr, {kValidationLayer});
+    QVERIFY(instance != XR_NULL_HANDLE);
+    // One connection event per worn tracker, in role order, with its paths.
+    std::vector<std::string> connected;
+    XrEventDataBuffer event{XR_TYPE_EVENT_DATA_BUFFER};
+    while (xrPollEvent(instance, &event) == XR_SUCCESS) {
+      if (event.type == XR_TYPE_EVENT_DATA_VIVE_TRACKER_CONNECTED_HTCX) {
+        const auto& c = *reinterpret_cast<const XrEventDataViveTrackerConnectedHTCX*>(&event);
+        QVERIFY(c.paths != nullptr && c.paths->type == XR_TYPE_VIVE_TRACKER_PATHS_HTCX);
+        char text[XR_MAX_PATH_LENGTH];
+        std::uint32_t n = 0;
+        XR_EXPECT(xrPathToString(instance, c.paths->rolePath, sizeof text, &n, text), XR_SUCCESS);
+        connected.emplace_back(text);
+        XR_EXPECT(xrPathToString(instance, c.paths->persistentPath, sizeof text, &n, text),
+                  XR_SUCCESS);
+        QVERIFY2(std::string(text).starts_with("/devices/htc/vive_tracker_htcx/"), text);
+      }
+      event = {XR_TYPE_EVENT_DATA_BUFFER};
+    }
+    QVERIFY((connected == std::vector<std::string>{"/user/vive_tracker_htcx/role/left_elbow",
+                                                   "/user/vive_tracker_htcx/role/chest"}));
+    // The same paths, by the two-call idiom.
+    const auto enumerate = instance_function<PFN_xrEnumerateViveTrackerPathsHTCX>(
+        instance, "xrEnumerateViveTrackerPathsHTCX");
+    QVERIFY(enumerate != nullptr);
+    std::uint32_t count = 0;
+    XR_EXPECT(enumerate(instance, 0, &count, nullptr), XR_SUCCESS);
+    QCOMPARE(count, 2u);
+    std::array<XrViveTrackerPathsHTCX, 2> paths{};
+    paths.fill({XR_TYPE_VIVE_TRACKER_PATHS_HTCX});
+    XR_EXPECT(enumerate(instance, 1, &count, paths.data()), XR_ERROR_SIZE_INSUFFICIENT);
+    XR_EXPECT(enumerate(instance, 2, &count, paths.data()), XR_SUCCESS);
+    QCOMPARE(paths[0].rolePath, path(instance, "/user/vive_tracker_htcx/role/left_elbow"));
+    QCOMPARE(paths[1].rolePath, path(instance, "/user/vive_tracker_htcx/role/chest"));
+
+    XrSession session = create_headless_session(instance);
+    const Actions a = make_actions(instance);
+    XR_EXPECT(suggest_usual(instance, a), XR_SUCCESS);
+    const std::array<XrPath, 3> roles = {path(instance, "/user/vive_tracker_htcx/role/left_elbow"),
+                                         path(instance, "/user/vive_tracker_htcx/role/chest"),
+                                         path(instance, "/user/vive_tracker_htcx/role/waist")};
+    XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
+    std::strcpy(info.actionName, "body");
+    std::strcpy(info.localizedActionName, "Body");
+    info.actionType = XR_ACTION_TYPE_POSE_INPUT;
+    info.countSubactionPaths = 3;
+    info.subactionPaths = roles.data();
+    XrAction body = XR_NULL_HANDLE;
+    XR_EXPECT(xrCreateAction(a.set, &info, &body), XR_SUCCESS);
+    XR_EXPECT(suggest(instance, "/interaction_profiles/htc/vive_tracker_htcx",
+                      {{body, "/user/vive_tracker_htcx/role/left_elbow/input/aim/pose"}}),
+              XR_ERROR_PATH_UNSUPPORTED);
+    XR_EXPECT(suggest(instance, "/interaction_profiles/htc/vive_tracker_htcx",
+                      {{body, "/user/vive_tracker_htcx/role/nose/input/grip/pose"}}),
+              XR_ERROR_PATH_UNSUPPORTED);
+    XR_EXPECT(suggest(instance, "/interaction_profiles/htc/vive_tracker_htcx",
+                      {{body, "/user/vive_tracker_htcx/role/left_elbow/input/grip/pose"},
+                       {body, "/user/vive_tracker_htcx/role/chest/input/grip/pose"},
+                       {body, "/user/vive_tracker_htcx/role/waist/input/grip/pose"}}),
+              XR_SUCCESS);
+    XR_EXPECT(attach(session, a), XR_SUCCESS);
+    XrSpace stage = reference_space(session, XR_REFERENCE_SPACE_TYPE_STAGE);
+    std::array<XrSpace, 3> spaces{};
+    for (std::size_t i = 0; i < 3; ++i)
+      spaces[i] = action_space(session, body, roles[i]);
+    QVERIFY(begin_and_focus(instance, session));
+    XR_EXPECT(sync(session, a.set), XR_SUCCESS);
+    // The worn trackers' profile is the tracker's; the hands keep a controller's; the waist
+    // tracker, not worn, has none and is inactive.
+    XrInteractionProfileState profile{XR_TYPE_INTERACTION_PROFILE_STATE};
+    XR_EXPECT(xrGetCurrentInteractionProfile(session, roles[0], &profile), XR_SUCCESS);
+    QCOMPARE(profile.interactionProfile,
+             path(instance, "/interaction_profiles/htc/vive_tracker_htcx"));
+    XR_EXPECT(xrGetCurrentInteractionProfile(session, roles[2], &profile), XR_SUCCESS);
+    QCOMPARE(profile.interactionProfile, XrPath{XR_NULL_PATH});
+    XR_EXPECT(xrGetCurrentInteractionProfile(session, a.hands[1], &profile), XR_SUCCESS);
+    QCOMPARE(profile.interactionProfile,
+             path(instance, "/interaction_profiles/oculus/touch_controller"));
+    XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+    get.action = body;
+    XrActionStatePose pose{XR_TYPE_ACTION_STATE_POSE};
+    for (std::size_t i = 0; i < 3; ++i) {
+      get.subactionPath = roles[i];
+      XR_EXPECT(xrGetActionStatePose(session, &get, &pose), XR_SUCCESS);
+      QCOMPARE(pose.isActive, i < 2 ? XrBool32{XR_TRUE} : XrBool32{XR_FALSE});
+    }
+    // The worn trackers are where the recording's frame puts them (one frame for both).
+    XrTime now = 0;
+    XR_EXPECT(headless_frame(session, &now), XR_SUCCESS);
+    const auto elbow = locate(spaces[0], stage, now);
+    const auto chest = locate(spaces[1], stage, now);
+    QVERIFY(elbow && chest && !locate(spaces[2], stage, now));
+    int frames = 0;
+    for (const tracking::TrackedDevices& d : expected) {
+      const auto close = [](const XrPosef& p, const tracking::DevicePose& e) {
+        return glm::length(position(p) - e.position_m) < 1e-5f &&
+               angle_between(orientation(p), e.orientation) < 1e-3f;
+      };
+      frames += close(*elbow, d.tracker(tracking::TrackerRole::kLeftElbow)) &&
+                        close(*chest, d.tracker(tracking::TrackerRole::kChest))
+                    ? 1
+                    : 0;
+    }
+    QCOMPARE(frames, 1);
+    XR_EXPECT(xrDestroyInstance(instance), XR_SUCCESS);
+    QVERIFY2(validation_messages(validation).isEmpty(),
+             qPrintable(validation_messages(validation)));
+  }
+
+  void hand_tracking_locates_the_joints_and_refuses_misuse() {
+    if (!QFile::exists(QString::fromStdString(kMocap)))
+      QSKIP("../shared/mocap is absent");
+    auto motion = read_bvh_file(kMocap);
+    QVERIFY(motion.ok());
+    const std::vector<tracking::TrackedDevices> expected = recorded_devices(motion.value());
+    QVERIFY(!expected.empty());
+    ScopedEnvironment env(
+        {{"EGOREACH_SIMXR_MOTION", kMocap}, {"EGOREACH_SIMXR_HAND_TRACKING", "1"}});
+    XrInstance instance = create_instance({"XR_MND_headless", XR_EXT_HAND_TRACKING_EXTENSION_NAME});
+    QVERIFY(instance != XR_NULL_HANDLE);
+    XrSystemProperties properties{XR_TYPE_SYSTEM_PROPERTIES};
+    XrSystemHandTrackingPropertiesEXT supported{XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT};
+    properties.next = &supported;
+    XR_EXPECT(xrGetSystemProperties(instance, hmd_system(instance), &properties), XR_SUCCESS);
+    QCOMPARE(supported.supportsHandTracking, XrBool32{XR_TRUE});
+    const auto create =
+        instance_function<PFN_xrCreateHandTrackerEXT>(instance, "xrCreateHandTrackerEXT");
+    const auto destroy =
+        instance_function<PFN_xrDestroyHandTrackerEXT>(instance, "xrDestroyHandTrackerEXT");
+    const auto locate_joints =
+        instance_function<PFN_xrLocateHandJointsEXT>(instance, "xrLocateHandJointsEXT");
+    QVERIFY(create != nullptr && destroy != nullptr && locate_joints != nullptr);
+    XrSession session = create_headless_session(instance);
+    XrSpace stage = reference_space(session, XR_REFERENCE_SPACE_TYPE_STAGE);
+
+    XrHandTrackerCreateInfoEXT info{XR_TYPE_HAND_TRACKER_CREATE_INFO_EXT};
+    info.hand = XR_HAND_RIGHT_EXT;
+    info.handJointSet = XR_HAND_JOINT_SET_DEFAULT_EXT;
+    XrHandTrackerEXT right = XR_NULL_HANDLE, left = XR_NULL_HANDLE, bad = XR_NULL_HANDLE;
+    info.type = XR_TYPE_SPACE_LOCATION;
+    XR_EXPECT(create(session, &info, &bad), XR_ERROR_VALIDATION_FAILURE);
+    info.type = XR_TYPE_HAND_TRACKER_CREATE_INFO_EXT;
+    info.hand = static_cast<XrHandEXT>(3);
+    XR_EXPECT(create(session, &info, &bad), XR_ERROR_VALIDATION_FAILURE);
+    info.hand = XR_HAND_RIGHT_EXT;
+    info.handJointSet = static_cast<XrHandJointSetEXT>(1);
+    XR_EXPECT(create(session, &info, &bad), XR_ERROR_VALIDATION_FAILURE);
+    info.handJointSet = XR_HAND_JOINT_SET_DEFAULT_EXT;
+    XR_EXPECT(create(XR_NULL_HANDLE, &info, &bad), XR_ERROR_HANDLE_INVALID);
+    XR_EXPECT(create(session, &info, &right), XR_SUCCESS);
+    info.hand = XR_HAND_LEFT_EXT;
+    XR_EXPECT(create(session, &info, &left), XR_SUCCESS);
+
+    std::array<XrHandJointLocationEXT, XR_HAND_JOINT_COUNT_EXT> joints{};
+    std::array<XrHandJointVelocityEXT, XR_HAND_JOINT_COUNT_EXT> speeds{};
+    XrHandJointVelocitiesEXT velocities{XR_TYPE_HAND_JOINT_VELOCITIES_EXT};
+    velocities.jointCount = XR_HAND_JOINT_COUNT_EXT;
+    velocities.jointVelocities = speeds.data();
+    XrHandJointLocationsEXT locations{XR_TYPE_HAND_JOINT_LOCATIONS_EXT};
+    locations.next = &velocities;
+    locations.jointCount = XR_HAND_JOINT_COUNT_EXT;
+    locations.jointLocations = joints.data();
+    XrHandJointsLocateInfoEXT where{XR_TYPE_HAND_JOINTS_LOCATE_INFO_EXT};
+    where.baseSpace = stage;
+    where.time = 1;
+    // Before the session is focused: inactive, nothing valid.
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_SUCCESS);
+    QCOMPARE(locations.isActive, XrBool32{XR_FALSE});
+    QCOMPARE(joints[XR_HAND_JOINT_PALM_EXT].locationFlags, XrSpaceLocationFlags{0});
+    QVERIFY(begin_and_focus(instance, session));
+    XrTime now = 0;
+    XR_EXPECT(headless_frame(session, &now), XR_SUCCESS);
+    where.time = now;
+    // Misuse.
+    where.time = 0;
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_TIME_INVALID);
+    where.time = now;
+    locations.jointCount = 25;
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_VALIDATION_FAILURE);
+    locations.jointCount = XR_HAND_JOINT_COUNT_EXT;
+    velocities.jointCount = 1;
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_VALIDATION_FAILURE);
+    velocities.jointCount = XR_HAND_JOINT_COUNT_EXT;
+    locations.type = XR_TYPE_SPACE_LOCATION;
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_VALIDATION_FAILURE);
+    locations.type = XR_TYPE_HAND_JOINT_LOCATIONS_EXT;
+    where.baseSpace = XR_NULL_HANDLE;
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_HANDLE_INVALID);
+    where.baseSpace = stage;
+    // Both hands: every joint valid and tracked, where one frame of the recording puts it,
+    // with its radius; no velocities.
+    for (const auto& [tracker, side] : {std::pair{left, 0}, std::pair{right, 1}}) {
+      for (XrHandJointVelocityEXT& speed : speeds)
+        speed.velocityFlags = ~XrSpaceVelocityFlags{0};
+      XR_EXPECT(locate_joints(tracker, &where, &locations), XR_SUCCESS);
+      QCOMPARE(locations.isActive, XrBool32{XR_TRUE});
+      int frames = 0;
+      for (const tracking::TrackedDevices& d : expected) {
+        const tracking::HandJoints& hand = d.hands[static_cast<std::size_t>(side)];
+        bool all = true;
+        for (std::size_t j = 0; j < XR_HAND_JOINT_COUNT_EXT; ++j)
+          all = all && glm::length(position(joints[j].pose) - hand.joints[j].position_m) < 1e-5f &&
+                angle_between(orientation(joints[j].pose), hand.joints[j].orientation) < 1e-3f &&
+                joints[j].radius == hand.radii_m[j];
+        frames += all ? 1 : 0;
+      }
+      QCOMPARE(frames, 1);
+      for (std::size_t j = 0; j < XR_HAND_JOINT_COUNT_EXT; ++j) {
+        QCOMPARE(joints[j].locationFlags,
+                 XrSpaceLocationFlags{XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
+                                      XR_SPACE_LOCATION_POSITION_VALID_BIT |
+                                      XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT |
+                                      XR_SPACE_LOCATION_POSITION_TRACKED_BIT});
+        QVERIFY(joints[j].radius > 0.0f);
+        QCOMPARE(speeds[j].velocityFlags, XrSpaceVelocityFlags{0});
+      }
+    }
+    XR_EXPECT(destroy(right), XR_SUCCESS);
+    XR_EXPECT(destroy(right), XR_ERROR_HANDLE_INVALID);
+    XR_EXPECT(locate_joints(right, &where, &locations), XR_ERROR_HANDLE_INVALID);
+    // The session takes its trackers with it.
+    XR_EXPECT(xrDestroySession(session), XR_SUCCESS);
+    XR_EXPECT(destroy(left), XR_ERROR_HANDLE_INVALID);
+    XR_EXPECT(xrDestroyInstance(instance), XR_SUCCESS);
   }
 
   void the_failure_switch_loses_the_session() {
