@@ -5,7 +5,9 @@
 // trackers, and with its hand tracking), its trials committed with their metrics and one
 // 40 ms haptic pulse on the playing hand per target reached, when it was; the dumped eye images
 // show the active target where it projects, with the hand reaching it, each eye from its own
-// position; a runtime that fails mid-session leaves the committed trials and the session marked
+// position, in the swapchain format the client prefers among those the runtime lists: the
+// palette's sRGB bytes in an sRGB image, linear values otherwise, never encoded twice; a
+// runtime that fails mid-session leaves the committed trials and the session marked
 // interrupted.
 #include <QtTest>
 
@@ -16,6 +18,10 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+
+#include <array>
+#include <cmath>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -37,6 +43,57 @@ struct Run {
 // The eyes the simulated runtime renders for these tests: small, so that a software
 // renderer keeps its frames paced.
 constexpr const char* kEyeSize = "240x264";
+
+// One eye image the simulated runtime dumped and where a world point projects in it.
+struct EyeImage {
+  QImage image;
+  QPointF point_px;  // pixels, rows from the top
+  bool in_front = false;
+};
+
+// The eyes of one dumped frame (its frame-<n>.json, in `folder`), with `point_world_m`
+// projected through each eye's submitted pose and field of view.
+std::vector<EyeImage> dumped_eyes(const QString& folder, const QByteArray& record,
+                                  glm::vec3 point_world_m) {
+  std::vector<EyeImage> eyes;
+  for (const QJsonValue& value :
+       QJsonDocument::fromJson(record).object()[QStringLiteral("views")].toArray()) {
+    const QJsonObject view = value.toObject();
+    const QJsonArray p =
+        view[QStringLiteral("pose")].toObject()[QStringLiteral("position")].toArray();
+    const QJsonArray q =
+        view[QStringLiteral("pose")].toObject()[QStringLiteral("orientation")].toArray();
+    const glm::vec3 eye(static_cast<float>(p[0].toDouble()), static_cast<float>(p[1].toDouble()),
+                        static_cast<float>(p[2].toDouble()));
+    const glm::quat orientation(
+        static_cast<float>(q[3].toDouble()), static_cast<float>(q[0].toDouble()),
+        static_cast<float>(q[1].toDouble()), static_cast<float>(q[2].toDouble()));
+    const QJsonObject fov = view[QStringLiteral("fov")].toObject();
+    // The point in the eye's frame (-Z forward), then through the tangent field of view to
+    // the image.
+    const glm::vec3 local = glm::conjugate(orientation) * (point_world_m - eye);
+    const double tl = std::tan(fov[QStringLiteral("angle_left")].toDouble());
+    const double tr = std::tan(fov[QStringLiteral("angle_right")].toDouble());
+    const double tu = std::tan(fov[QStringLiteral("angle_up")].toDouble());
+    const double td = std::tan(fov[QStringLiteral("angle_down")].toDouble());
+    const double x = -local.x / local.z, y = -local.y / local.z;
+    EyeImage out;
+    out.image = QImage(QDir(folder).filePath(view[QStringLiteral("image")].toString()));
+    out.in_front = local.z < 0.0f;
+    out.point_px = QPointF((x - tl) / (tr - tl) * out.image.width(),
+                           (tu - y) / (tu - td) * out.image.height());
+    eyes.push_back(std::move(out));
+  }
+  return eyes;
+}
+
+// The sRGB transfer function (IEC 61966-2-1) and its inverse, on 0..1.
+double srgb_to_linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+double linear_to_srgb(double c) {
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
 
 }  // namespace
 
@@ -60,6 +117,8 @@ class TestPlayModes : public QObject {
   void every_game_plays_on_the_simulated_runtime_data();
   void every_game_plays_on_the_simulated_runtime();
   void eye_images_show_the_target_and_the_reaching_hand();
+  void eye_images_are_encoded_for_the_chosen_format_data();
+  void eye_images_are_encoded_for_the_chosen_format();
   void failing_runtime_interrupts_the_session();
 
  private:
@@ -340,37 +399,15 @@ void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
   for (const QString& name : records) {
     QFile file(dump.filePath(name));
     QVERIFY(file.open(QIODevice::ReadOnly));
-    const QJsonArray views =
-        QJsonDocument::fromJson(file.readAll()).object()[QStringLiteral("views")].toArray();
-    QCOMPARE(views.size(), 2);
+    const std::vector<EyeImage> eyes = dumped_eyes(dump.path(), file.readAll(), target);
+    QCOMPARE(eyes.size(), std::size_t{2});
     std::array<std::optional<QPointF>, 2> found;
     std::array<QPointF, 2> expected;
     std::array<bool, 2> hand{}, held{};
     for (int v = 0; v < 2; ++v) {
-      const QJsonObject view = views[v].toObject();
-      const QJsonArray p =
-          view[QStringLiteral("pose")].toObject()[QStringLiteral("position")].toArray();
-      const QJsonArray q =
-          view[QStringLiteral("pose")].toObject()[QStringLiteral("orientation")].toArray();
-      const glm::vec3 eye(static_cast<float>(p[0].toDouble()), static_cast<float>(p[1].toDouble()),
-                          static_cast<float>(p[2].toDouble()));
-      const glm::quat orientation(
-          static_cast<float>(q[3].toDouble()), static_cast<float>(q[0].toDouble()),
-          static_cast<float>(q[1].toDouble()), static_cast<float>(q[2].toDouble()));
-      const QJsonObject fov = view[QStringLiteral("fov")].toObject();
-      // The target in the eye's frame (-Z forward), then through the tangent field of view
-      // to the image (rows from the top).
-      const glm::vec3 local = glm::conjugate(orientation) * (target - eye);
-      QVERIFY(local.z < 0.0f);
-      const double tl = std::tan(fov[QStringLiteral("angle_left")].toDouble());
-      const double tr = std::tan(fov[QStringLiteral("angle_right")].toDouble());
-      const double tu = std::tan(fov[QStringLiteral("angle_up")].toDouble());
-      const double td = std::tan(fov[QStringLiteral("angle_down")].toDouble());
-      const double x = -local.x / local.z, y = -local.y / local.z;
-      const QImage image(dump.filePath(view[QStringLiteral("image")].toString()));
-      QVERIFY(!image.isNull());
-      expected[v] =
-          QPointF((x - tl) / (tr - tl) * image.width(), (tu - y) / (tu - td) * image.height());
+      const QImage& image = eyes[static_cast<std::size_t>(v)].image;
+      QVERIFY(!image.isNull() && eyes[static_cast<std::size_t>(v)].in_front);
+      expected[v] = eyes[static_cast<std::size_t>(v)].point_px;
       // The target's pixels: their centroid is where it projects.
       double sx = 0, sy = 0;
       int n = 0, n_held = 0;
@@ -427,6 +464,97 @@ void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
   }
   QVERIFY2(frames_with_target > 10, qPrintable(QString::number(frames_with_target)));
   QVERIFY2(frames_held >= 1, qPrintable(QString::number(frames_held)));
+}
+
+void TestPlayModes::eye_images_are_encoded_for_the_chosen_format_data() {
+  QTest::addColumn<QString>("listed");  // EGOREACH_SIMXR_SWAPCHAIN_FORMATS
+  QTest::addColumn<QString>("chosen");
+  QTest::addColumn<bool>("srgb");
+  // The client's preference (xr/swapchain_format.h) decides, not the runtime's order.
+  QTest::newRow("sRGB listed last") << QStringLiteral("GL_RGBA8,GL_RGBA16F,GL_SRGB8_ALPHA8")
+                                    << QStringLiteral("GL_SRGB8_ALPHA8") << true;
+  QTest::newRow("10-bit before 8-bit")
+      << QStringLiteral("GL_RGBA8,GL_RGB10_A2") << QStringLiteral("GL_RGB10_A2") << false;
+  QTest::newRow("8-bit linear only")
+      << QStringLiteral("GL_RGBA8") << QStringLiteral("GL_RGBA8") << false;
+}
+
+void TestPlayModes::eye_images_are_encoded_for_the_chosen_format() {
+  SKIP_WITHOUT_RUNTIME();
+  QFETCH(QString, listed);
+  QFETCH(QString, chosen);
+  QFETCH(bool, srgb);
+  QTemporaryDir dump;
+  QVERIFY(dump.isValid());
+  QProcessEnvironment env = simulated_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP"), dump.path());
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP_EVERY"), QStringLiteral("3"));
+  env.insert(QStringLiteral("EGOREACH_SIMXR_SWAPCHAIN_FORMATS"), listed);
+  // Seed 4: the first target ahead, in both eyes' view (eye_images_show_the_target...).
+  const Run r = play(session_args(QStringLiteral("reaching"), 1, 4) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("eyes 240x264 ") + chosen), qPrintable(r.err.left(3000)));
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), sessions().back().id);
+  QVERIFY(stored.ok() && stored.value().size() == 1);
+  const glm::vec3 target(stored.value().front().record.target_pos_world_m);
+
+  // The active target is drawn unlit in the palette's yellow, sRGB (1, 0.85, 0.05)
+  // (games/render/palette.h); the renderer writes its linear value. An sRGB image stores
+  // the sRGB encoding of what is written (the palette's bytes); a linear image stores the
+  // linear value. Encoded twice, or not at all, the bytes would be those of the other
+  // rows, or brighter still.
+  const std::array<double, 3> palette = {1.0, 0.85, 0.05};
+  const auto bytes = [](const std::array<double, 3>& c) {
+    return std::array<int, 3>{static_cast<int>(std::lround(c[0] * 255)),
+                              static_cast<int>(std::lround(c[1] * 255)),
+                              static_cast<int>(std::lround(c[2] * 255))};
+  };
+  std::array<double, 3> linear{}, twice{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    linear[i] = srgb_to_linear(palette[i]);
+    twice[i] = linear_to_srgb(palette[i]);
+  }
+  const std::array<int, 3> expected = srgb ? bytes(palette) : bytes(linear);
+  const std::array<int, 3> wrong = srgb ? bytes(linear) : bytes(palette);
+  const auto near = [](QColor c, const std::array<int, 3>& want) {
+    return std::abs(c.red() - want[0]) <= 2 && std::abs(c.green() - want[1]) <= 2 &&
+           std::abs(c.blue() - want[2]) <= 2;
+  };
+  int matched = 0, seen = 0;
+  const QStringList records =
+      QDir(dump.path()).entryList({QStringLiteral("frame-*.json")}, QDir::Files, QDir::Name);
+  QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
+  for (const QString& name : records) {
+    QFile file(dump.filePath(name));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    for (const EyeImage& eye : dumped_eyes(dump.path(), file.readAll(), target)) {
+      QVERIFY(!eye.image.isNull() && eye.in_front);
+      const QPoint at = eye.point_px.toPoint();
+      if (!eye.image.rect().contains(at))
+        continue;
+      const QColor c = eye.image.pixelColor(at);
+      ++seen;
+      matched += near(c, expected) ? 1 : 0;
+      // Never the other encodings (the hand or a held target's green may cover the centre).
+      QVERIFY2(!near(c, wrong) && !near(c, bytes(twice)),
+               qPrintable(QStringLiteral("%1: %2,%3,%4 at the target's centre")
+                              .arg(name)
+                              .arg(c.red())
+                              .arg(c.green())
+                              .arg(c.blue())));
+    }
+  }
+  // Until the hand arrives the target's centre shows its colour.
+  QVERIFY2(matched >= 10 && matched * 3 >= seen,
+           qPrintable(QStringLiteral("%1 of %2 eye images show %3,%4,%5 at the target's centre")
+                          .arg(matched)
+                          .arg(seen)
+                          .arg(expected[0])
+                          .arg(expected[1])
+                          .arg(expected[2])));
 }
 
 void TestPlayModes::failing_runtime_interrupts_the_session() {
