@@ -51,6 +51,18 @@ struct EyeImage {
   bool in_front = false;
 };
 
+// The dumped frames' records (frame-<n>.json) in `folder`, by name, with their contents.
+std::vector<std::pair<QString, QByteArray>> dumped_records(const QString& folder) {
+  std::vector<std::pair<QString, QByteArray>> records;
+  const QDir dir(folder);
+  for (const QString& name :
+       dir.entryList({QStringLiteral("frame-*.json")}, QDir::Files, QDir::Name)) {
+    QFile file(dir.filePath(name));
+    records.emplace_back(name, file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray());
+  }
+  return records;
+}
+
 // The eyes of one dumped frame (its frame-<n>.json, in `folder`), with `point_world_m`
 // projected through each eye's submitted pose and field of view.
 std::vector<EyeImage> dumped_eyes(const QString& folder, const QByteArray& record,
@@ -393,13 +405,10 @@ void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
            !(c.red() > 235 && c.blue() < 20);
   };
   int frames_with_target = 0, frames_held = 0;
-  const QStringList records =
-      QDir(dump.path()).entryList({QStringLiteral("frame-*.json")}, QDir::Files, QDir::Name);
+  const std::vector<std::pair<QString, QByteArray>> records = dumped_records(dump.path());
   QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
-  for (const QString& name : records) {
-    QFile file(dump.filePath(name));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    const std::vector<EyeImage> eyes = dumped_eyes(dump.path(), file.readAll(), target);
+  for (const auto& [name, record] : records) {
+    const std::vector<EyeImage> eyes = dumped_eyes(dump.path(), record, target);
     QCOMPARE(eyes.size(), std::size_t{2});
     std::array<std::optional<QPointF>, 2> found;
     std::array<QPointF, 2> expected;
@@ -524,13 +533,10 @@ void TestPlayModes::eye_images_are_encoded_for_the_chosen_format() {
            std::abs(c.blue() - want[2]) <= 2;
   };
   int matched = 0, seen = 0;
-  const QStringList records =
-      QDir(dump.path()).entryList({QStringLiteral("frame-*.json")}, QDir::Files, QDir::Name);
+  const std::vector<std::pair<QString, QByteArray>> records = dumped_records(dump.path());
   QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
-  for (const QString& name : records) {
-    QFile file(dump.filePath(name));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    for (const EyeImage& eye : dumped_eyes(dump.path(), file.readAll(), target)) {
+  for (const auto& [name, record] : records) {
+    for (const EyeImage& eye : dumped_eyes(dump.path(), record, target)) {
       QVERIFY(!eye.image.isNull() && eye.in_front);
       const QPoint at = eye.point_px.toPoint();
       if (!eye.image.rect().contains(at))

@@ -1085,8 +1085,12 @@ class TestSimxrClient : public QObject {
   }
 
   // The recording's devices, every optional one worn, frame by frame (the runtime reads the
-  // mounts in the first frame).
-  static std::vector<tracking::TrackedDevices> recorded_devices(const BvhMotion& m) {
+  // mounts in the first frame); empty when it cannot be read.
+  static std::vector<tracking::TrackedDevices> recorded_devices() {
+    const auto motion = read_bvh_file(kMocap);
+    if (!motion)
+      return {};
+    const BvhMotion& m = motion.value();
     tracking::HeadsetOptions options;
     options.trackers.fill(true);
     options.hand_tracking = true;
@@ -1173,9 +1177,7 @@ class TestSimxrClient : public QObject {
   void vive_trackers_connect_bind_and_follow_the_replay() {
     if (!QFile::exists(QString::fromStdString(kMocap)))
       QSKIP("../shared/mocap is absent");
-    auto motion = read_bvh_file(kMocap);
-    QVERIFY(motion.ok());
-    const std::vector<tracking::TrackedDevices> expected = recorded_devices(motion.value());
+    const std::vector<tracking::TrackedDevices> expected = recorded_devices();
     QVERIFY(!expected.empty());
     QTemporaryDir dir;
     const QString validation = dir.filePath("validation.txt");
@@ -1296,9 +1298,7 @@ class TestSimxrClient : public QObject {
   void hand_tracking_locates_the_joints_and_refuses_misuse() {
     if (!QFile::exists(QString::fromStdString(kMocap)))
       QSKIP("../shared/mocap is absent");
-    auto motion = read_bvh_file(kMocap);
-    QVERIFY(motion.ok());
-    const std::vector<tracking::TrackedDevices> expected = recorded_devices(motion.value());
+    const std::vector<tracking::TrackedDevices> expected = recorded_devices();
     QVERIFY(!expected.empty());
     ScopedEnvironment env(
         {{"EGOREACH_SIMXR_MOTION", kMocap}, {"EGOREACH_SIMXR_HAND_TRACKING", "1"}});
