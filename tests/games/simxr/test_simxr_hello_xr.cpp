@@ -2,7 +2,9 @@
 // validation layer: it renders with its own OpenGL 4.5 context under Xvfb until the runtime
 // ends the session after EGOREACH_SIMXR_FRAMES frames, and exits 0 through the normal session
 // states, with no validation message. Its standard input stays open (it quits at end of
-// file), and the frames it submitted are dumped: hello_xr clears to its slate colour.
+// file), and the frames it submitted are dumped: hello_xr clears to its slate colour. The
+// same with the runtime's trackers and hand tracking offered and an sRGB format listed first:
+// hello_xr enables neither extension and picks a linear format it accepts.
 #include <QtTest>
 
 #include <QImage>
@@ -19,7 +21,17 @@ class TestSimxrHelloXr : public QObject {
   Q_OBJECT
 
  private slots:
+  void runs_until_the_runtime_ends_the_session_data() {
+    QTest::addColumn<QStringList>("settings");  // NAME=VALUE
+    QTest::newRow("defaults") << QStringList{};
+    QTest::newRow("devices and sRGB offered") << QStringList{
+        "EGOREACH_SIMXR_TRACKERS=left_elbow,right_elbow,chest,waist",
+        "EGOREACH_SIMXR_HAND_TRACKING=1",
+        "EGOREACH_SIMXR_SWAPCHAIN_FORMATS=GL_SRGB8_ALPHA8,GL_RGBA8,GL_DEPTH_COMPONENT24"};
+  }
+
   void runs_until_the_runtime_ends_the_session() {
+    QFETCH(QStringList, settings);
     if (!QFile::exists(kHelloXr))
       QSKIP("hello_xr is not installed (package libopenxr-utils)");
     QTemporaryDir dir;
@@ -35,6 +47,8 @@ class TestSimxrHelloXr : public QObject {
     env.insert("EGOREACH_SIMXR_DUMP", dir.path());
     env.insert("EGOREACH_SIMXR_DUMP_EVERY", "15");
     env.insert("EGOREACH_SIMXR_EYE_SIZE", "320x360");
+    for (const QString& setting : settings)
+      env.insert(setting.section('=', 0, 0), setting.section('=', 1));
     QProcess hello;
     hello.setProcessEnvironment(env);
     hello.setProcessChannelMode(QProcess::MergedChannels);
