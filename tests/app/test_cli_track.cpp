@@ -1,7 +1,9 @@
 // egoreach-cli track end to end (SPEC section 8): the real recording rebuilt from its
 // headset and controller poses, written with the input's hierarchy, channels, units, frame
 // count and frame time; the printed per-joint errors agree with errors computed here from the
-// two files alone; the targets are met, trackers do better; a default-humanoid file works
+// two files alone; the targets are met, trackers do better; controllers held off the default
+// (--grip-offset) miss the wrist target until --calibrate-grips measures the hold, whose
+// printed offset matches the hold given; a default-humanoid file works
 // without the fixtures; bad options and inputs are clear errors that write nothing.
 #include <QtTest>
 
@@ -9,6 +11,7 @@
 #include <QTemporaryDir>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "../core/support/file_fixtures.h"
 #include "../core/support/mocap_fixtures.h"
@@ -26,6 +29,7 @@ class TestCliTrack : public QObject {
   void recording_is_rebuilt_with_its_layout();
   void printed_errors_match_the_files();
   void trackers_do_better();
+  void an_off_default_grip_is_measured();
   void default_humanoid_file_without_the_fixtures();
   void bad_input_is_a_clear_error_and_writes_nothing();
 
@@ -134,6 +138,49 @@ void TestCliTrack::trackers_do_better() {
   QVERIFY(elbow(with) < 0.5 * elbow(summary_of(plain.out)));
 }
 
+void TestCliTrack::an_off_default_grip_is_measured() {
+  EGOREACH_REQUIRE_MOCAP();
+  const QString hold = "0.01,0,0,10,0";  // 1 cm deeper, turned 10 degrees about the palm's normal
+  const CliRun assumed =
+      run_cli({"track", "--in", recording(), "--out", tmp("held.bvh"), "--grip-offset", hold});
+  const CliRun measured = run_cli({"track", "--in", recording(), "--out", tmp("measured.bvh"),
+                                   "--grip-offset", hold, "--calibrate-grips"});
+  QVERIFY2(assumed.code == 0 && measured.code == 0, qPrintable(assumed.err + measured.err));
+  const QJsonObject a = summary_of(assumed.out);
+  const QJsonObject m = summary_of(measured.out);
+  QVERIFY(std::abs(a["grip_offset"].toObject()["depth_m"].toDouble() - 0.01) < 1e-6);
+  QVERIFY(std::abs(a["grip_offset"].toObject()["pitch_deg"].toDouble() - 10.0) < 1e-4);
+  QVERIFY(!a.contains("grips"));
+  // The default assumed: the wrist is off by the hold's shift, the target missed.
+  const QJsonObject a_wrist = a["targets"].toObject()["wrist"].toObject();
+  QVERIFY(!a_wrist["met"].toBool());
+  QVERIFY(a_wrist["mean_m"].toDouble() > 0.01);
+  // Measured: every target met again.
+  const QJsonObject targets = m["targets"].toObject();
+  for (const char* joint : {"wrist", "shoulder", "elbow"})
+    QVERIFY2(targets[joint].toObject()["met"].toBool(), joint);
+  const QJsonObject grips = m["grips"].toObject();
+  for (const char* hand : {"LeftHand", "RightHand"}) {
+    const QJsonObject g = grips[hand].toObject();
+    QVERIFY2(g["wrist_error_m"].toDouble() < 0.001, hand);
+    QVERIFY2(g["distal_error_deg"].toDouble() < 2.0, hand);
+    // The held wrist, worked out here: the default (0.025 m behind the palm, 0.06 m up the
+    // hand) seen from a grip slid 1 cm towards the fingers and turned 10 degrees about X.
+    const float side = QString(hand) == "LeftHand" ? -1.0f : 1.0f;
+    const glm::vec3 wrist(side * 0.025f, 0.06f + 0.01f, 0.0f);
+    const glm::vec3 held =
+        glm::conjugate(glm::angleAxis(glm::radians(10.0f), glm::vec3(1, 0, 0))) * wrist;
+    const QJsonObject w = g["held"].toObject()["wrist_in_grip_m"].toObject();
+    QVERIFY(std::abs(w["x"].toDouble() - held.x) < 1e-6);
+    QVERIFY(std::abs(w["y"].toDouble() - held.y) < 1e-6);
+    QVERIFY(std::abs(w["z"].toDouble() - held.z) < 1e-6);
+  }
+  // Without the new options the keys are the old ones.
+  const CliRun plain = run_cli({"track", "--in", recording(), "--out", tmp("plain-keys.bvh")});
+  const QJsonObject p = summary_of(plain.out);
+  QVERIFY(!p.contains("grip_offset") && !p.contains("grips"));
+}
+
 void TestCliTrack::default_humanoid_file_without_the_fixtures() {
   // A default humanoid swaying 5 degrees at every joint from the arms-hanging rest pose.
   const QString in = tmp("humanoid.bvh");
@@ -179,6 +226,11 @@ void TestCliTrack::bad_input_is_a_clear_error_and_writes_nothing() {
       refused({"--in", in, "--out", out, "--trackers", "elbows,knees"}, "unknown tracker 'knees'"),
       QString());
   QCOMPARE(refused({"--in", tmp("missing.bvh"), "--out", out}, "missing.bvh"), QString());
+  QCOMPARE(refused({"--in", in, "--out", out, "--grip-offset", "0.01,0,0,90,0"},
+                   "--grip-offset: the grip hold's pitch_deg 90 is outside +-45 degrees"),
+           QString());
+  QCOMPARE(refused({"--in", in, "--out", out, "--grip-offset", "0.01"}, "fewer than five fields"),
+           QString());
   QCOMPARE(refused({"--in", in, "--out", out, "--units", "furlongs"}, "--units"), QString());
   QCOMPARE(refused({"--in", in, "--out", out, "--body", tmp("missing.csv")}, "missing.csv"),
            QString());

@@ -2,18 +2,28 @@
 // both controllers' grip and aim poses, the named trackers), rebuilds the seated upper body
 // from those alone with the games' solver, writes the reconstruction with the input's
 // hierarchy, channels, units, frame count and frame time, and prints the per-joint position
-// errors against the input as JSON.
+// errors against the input as JSON. --grip-offset has the recorded patient hold both
+// controllers off the default (grip_offset.h); --calibrate-grips measures each hand's offset
+// from the calibration's two grip movements performed from the first frame, solves with it,
+// and adds a "grips" object: per hand the measured offset, the held one and their
+// differences. Without these options the output is as it always was.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "cli/commands/commands.h"
 #include "cli/commands/motion_options.h"
 #include "cli/json_writer.h"
 #include "egoreach/core/io/excerpt.h"
 #include "egoreach/core/task/self_contact.h"
+#include "egoreach/core/tracking/grip_offset.h"
 #include "egoreach/core/tracking/headset_replay.h"
 
 namespace egoreach::cli {
@@ -65,6 +75,46 @@ Result<std::array<bool, tracking::kTrackerRoleCount>> trackers_from_options(
   return worn;
 }
 
+// In the grip's frame (tracked_devices.h).
+void write_vector(JsonWriter& json, std::string_view key, glm::vec3 v) {
+  json.begin_object(key)
+      .field("x", static_cast<double>(v.x))
+      .field("y", static_cast<double>(v.y))
+      .field("z", static_cast<double>(v.z))
+      .end_object();
+}
+
+void write_offset(JsonWriter& json, std::string_view key, const tracking::GripOffset& offset) {
+  json.begin_object(key);
+  write_vector(json, "wrist_in_grip_m", offset.wrist_in_grip_m);
+  write_vector(json, "distal", offset.distal);
+  write_vector(json, "radial", offset.radial);
+  write_vector(json, "palmar", offset.palmar);
+  json.end_object();
+}
+
+double angle_deg(glm::vec3 a, glm::vec3 b) {
+  return glm::degrees(std::acos(std::clamp(static_cast<double>(glm::dot(a, b)), -1.0, 1.0)));
+}
+
+// The "grips" object of --calibrate-grips.
+void write_grips(JsonWriter& json, const tracking::ReplayResult& result) {
+  json.begin_object("grips");
+  for (const int side : {tracking::kLeft, tracking::kRight}) {
+    const tracking::GripOffset& measured = (*result.measured_grips)[side];
+    const tracking::GripOffset& held = result.held_grips[side];
+    json.begin_object(side == tracking::kLeft ? "LeftHand" : "RightHand");
+    write_offset(json, "measured", measured);
+    write_offset(json, "held", held);
+    json.field("wrist_error_m",
+               static_cast<double>(glm::distance(measured.wrist_in_grip_m, held.wrist_in_grip_m)))
+        .field("distal_error_deg", angle_deg(measured.distal, held.distal))
+        .field("palmar_error_deg", angle_deg(measured.palmar, held.palmar));
+    json.end_object();
+  }
+  json.end_object();
+}
+
 void write_stats(JsonWriter& json, const tracking::ErrorStats& stats) {
   json.field("mean_m", stats.mean_m)
       .field("median_m", stats.median_m)
@@ -75,7 +125,8 @@ void write_stats(JsonWriter& json, const tracking::ErrorStats& stats) {
 }  // namespace
 
 int run_track_command(const std::vector<std::string>& raw_args) {
-  const OptionSpec spec{{"in", "out", "trackers", "body", "units"}, {}};
+  const OptionSpec spec{{"in", "out", "trackers", "body", "units", "grip-offset"},
+                        {"calibrate-grips"}};
   auto parsed = ArgumentList::parse("track", raw_args, spec);
   if (!parsed)
     return fail(parsed.error());
@@ -92,6 +143,13 @@ int run_track_command(const std::vector<std::string>& raw_args) {
   auto trackers = trackers_from_options(args);
   if (!trackers)
     return fail(trackers.error());
+  tracking::GripHold held;
+  if (const auto text = args.value("grip-offset")) {
+    auto parsed_hold = tracking::parse_grip_hold(*text);
+    if (!parsed_hold)
+      return fail("--grip-offset: " + parsed_hold.error());
+    held = parsed_hold.value();
+  }
   auto read_options = bvh_options(args);
   if (!read_options)
     return fail(read_options.error());
@@ -107,6 +165,8 @@ int run_track_command(const std::vector<std::string>& raw_args) {
   tracking::ReplayOptions options;
   options.headset.trackers = trackers.value();
   options.body = &body.value();
+  options.held = held;
+  options.measure_grips = args.has("calibrate-grips");
   // The output keeps the input's layout: each frame's values are replaced in place.
   auto replay = tracking::replay_through_headset(
       motion, options, [&motion](int frame, const Pose& pose) { motion.set_pose(frame, pose); });
@@ -163,7 +223,19 @@ int run_track_command(const std::vector<std::string>& raw_args) {
         .field("unreached_frames", result.unreached_frames[side])
         .end_object();
   }
-  json.end_object().end_object();
+  json.end_object();
+  if (args.value("grip-offset")) {
+    json.begin_object("grip_offset")
+        .field("depth_m", static_cast<double>(held.depth_m))
+        .field("lateral_m", static_cast<double>(held.lateral_m))
+        .field("roll_deg", glm::degrees(static_cast<double>(held.roll_rad)))
+        .field("pitch_deg", glm::degrees(static_cast<double>(held.pitch_rad)))
+        .field("yaw_deg", glm::degrees(static_cast<double>(held.yaw_rad)))
+        .end_object();
+  }
+  if (result.measured_grips)
+    write_grips(json, result);
+  json.end_object();
   std::printf("%s\n", json.str().c_str());
   return 0;
 }

@@ -1,7 +1,9 @@
 # Sources of core/tracking.
 target_sources(egoreach_core PRIVATE
   body_axes.cpp
+  calibration_postures.cpp
   elbow_swivel.cpp
+  grip_offset.cpp
   headset_calibration.cpp
   headset_model.cpp
   headset_replay.cpp

@@ -72,8 +72,8 @@ Error posture_error(const char* posture, const std::string& what) {
   return make_error(std::string("calibration, ") + posture + ": " + what);
 }
 
-glm::vec3 wrist_of(const HeldPose& grip, const HeadsetGeometry& geometry, int side) {
-  return grip.position_m + grip.orientation * wrist_in_grip_m(geometry, side);
+glm::vec3 wrist_of(const HeldPose& grip, const GripOffset& offset) {
+  return grip.position_m + grip.orientation * offset.wrist_in_grip_m;
 }
 
 }  // namespace
@@ -128,6 +128,16 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
   if (glm::dot(shoulder_m[kLeft] - shoulder_m[kRight], left) <= 0.0f)
     return posture_error("touch each shoulder", "the left shoulder is on the right: swap hands");
 
+  // The two movements: each hand's controller-to-wrist offset.
+  std::array<GripOffset, kHandCount> grips{};
+  for (const int side : {kLeft, kRight}) {
+    auto offset = measure_grip_offset(grip_samples(samples.turn_wrists, side),
+                                      grip_samples(samples.bend_elbows, side), side);
+    if (!offset)
+      return Error{offset.error()};
+    grips[side] = offset.value();
+  }
+
   // Arms out: the arm lengths and the span.
   std::array<glm::vec3, kHandCount> wrist_m{};
   for (const int side : {kLeft, kRight}) {
@@ -137,7 +147,7 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
                                            (side == kLeft ? "left" : "right") +
                                            " controller tracked");
     }
-    wrist_m[side] = wrist_of(*held, geometry, side);
+    wrist_m[side] = wrist_of(*held, grips[side]);
   }
   const float span_m = glm::distance(wrist_m[kLeft], wrist_m[kRight]);
   if (!(span_m > shoulder_width_m + 0.4f)) {
@@ -205,6 +215,7 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
     }
   }
 
+  out.grips = grips;
   out.calibration_pose = simulation::make_seated_pose(s);
   out.calibration_pose.local_translations_m[hips] = hips_m;
   out.calibration_pose.local_rotations[hips] = facing;
@@ -226,6 +237,8 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
     s.set_rest_offset_m(neck, s.rest_offset_m(neck) + glm::conjugate(facing) * miss_m);
     out.calibration_pose.local_translations_m[neck] = s.rest_offset_m(neck);
   }
+  if (Status mounted = mount_grips(s, out.calibration_pose, grips, out.mounts); !mounted)
+    return Error{mounted.error()};
   auto body = build_body_from_proportions(s, out.calibration_pose);
   if (!body)
     return Error{body.error()};

@@ -6,8 +6,36 @@
 
 #include "egoreach/core/body/body_state.h"
 #include "egoreach/core/task/self_contact.h"
+#include "egoreach/core/tracking/calibration_postures.h"
 
 namespace egoreach::tracking {
+namespace {
+
+// Each hand's offset from the grip movements performed from `calibration` with `worn`.
+Result<std::array<GripOffset, kHandCount>> measure_grips(const BvhMotion& motion,
+                                                         const Pose& calibration,
+                                                         const HeadsetModel& worn) {
+  auto performer = PosturePerformer::create(motion.skeleton, calibration, worn);
+  if (!performer)
+    return Error{performer.error()};
+  const double rate_hz = 1.0 / motion.frame_time_s;
+  const int frames = static_cast<int>(kGripPostureS * rate_hz);
+  auto turn = performer.value().perform(CalibrationPosture::kTurnWrists, frames, rate_hz);
+  auto bend = performer.value().perform(CalibrationPosture::kBendElbows, frames, rate_hz);
+  if (!turn || !bend)
+    return Error{!turn ? turn.error() : bend.error()};
+  std::array<GripOffset, kHandCount> offsets{};
+  for (const int side : {kLeft, kRight}) {
+    auto offset = measure_grip_offset(grip_samples(turn.value(), side),
+                                      grip_samples(bend.value(), side), side);
+    if (!offset)
+      return Error{offset.error()};
+    offsets[side] = offset.value();
+  }
+  return offsets;
+}
+
+}  // namespace
 
 const char* arm_joint_name(ArmJoint joint) {
   switch (joint) {
@@ -31,6 +59,22 @@ Result<ReplayResult> replay_through_headset(
   auto model = make_headset_model(skeleton, calibration, options.headset);
   if (!model)
     return make_error("frame 0: " + model.error());
+  HeadsetModel worn = model.value();
+  hold_grips(options.held, worn);
+  ReplayResult result;
+  for (const int side : {kLeft, kRight}) {
+    result.held_grips[side] =
+        held_grip_offset(nominal_grip_offset(options.headset.geometry, side), options.held);
+  }
+  if (options.measure_grips) {
+    auto measured = measure_grips(motion, calibration, worn);
+    if (!measured)
+      return make_error("frame 0: " + measured.error());
+    result.measured_grips = measured.value();
+    if (Status mounted = mount_grips(skeleton, calibration, measured.value(), model.value());
+        !mounted)
+      return make_error("frame 0: " + mounted.error());
+  }
   auto solver = UpperBodySolver::create(skeleton, calibration, model.value(), options.solver);
   if (!solver)
     return make_error("frame 0: " + solver.error());
@@ -45,7 +89,6 @@ Result<ReplayResult> replay_through_headset(
   Pose pose = calibration;
   Pose rebuilt = calibration;
 
-  ReplayResult result;
   std::optional<BodyState> recorded_body, rebuilt_body;
   EgocentricCoordinates scratch;
   if (options.body) {
@@ -56,7 +99,7 @@ Result<ReplayResult> replay_through_headset(
   for (int frame = 0; frame < motion.frame_count; ++frame) {
     motion.pose_at(frame, pose);
     compute_global_transforms(skeleton, pose, global);
-    const TrackedDevices devices = derive_tracked_devices(skeleton, global, model.value());
+    const TrackedDevices devices = derive_tracked_devices(skeleton, global, worn);
     const UpperBodyReport& report = solver.value().solve(devices, rebuilt);
     const std::span<const RigidTransform> solved = solver.value().global();
     for (int j = 0; j < joints; ++j) {

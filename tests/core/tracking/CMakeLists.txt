@@ -11,3 +11,5 @@ egoreach_add_test(test_headset_calibration SOURCES test_headset_calibration.cpp
   LIBRARIES egoreach::core LABEL core)
 egoreach_add_test(test_headset_replay SOURCES test_headset_replay.cpp LIBRARIES egoreach::core
   LABEL core)
+egoreach_add_test(test_grip_offset SOURCES test_grip_offset.cpp LIBRARIES egoreach::core
+  LABEL core)

@@ -1,10 +1,12 @@
 // The calibration in the headset, on postures whose truth is known: synthetic seated
 // patients of three statures (the default humanoid) and the real recording (its arms-out
-// T-pose and arms-hanging frames, the shoulder touches made from them by the limb IK), with
-// the touching palm on the skin as the body model has it rather than where the calibration
-// assumes it. The measured proportions are within a centimetre or two of the truth, the
-// calibrated skeleton puts the eyes where they were seen, and reconstructing the whole
-// recording on the calibrated skeleton meets SPEC section 9's targets. Noisy samples with
+// T-pose and arms-hanging frames, the shoulder touches made from them by the limb IK, the grip
+// movements from the hanging frame), with the touching palm on the skin as the body model has
+// it rather than where the calibration assumes it. The measured proportions are within a
+// centimetre or two of the truth, the calibrated skeleton puts the eyes where they were seen,
+// and reconstructing the whole recording on the calibrated skeleton meets SPEC section 9's
+// targets, with the controllers held as the default assumes or off it (measured, under 2 mm
+// and a degree of jitter). Noisy samples with
 // glances aside still calibrate; postures without their devices or out of a seated adult's
 // range are refused, naming the posture.
 #include <QtTest>
@@ -16,6 +18,7 @@
 #include "../support/mocap_fixtures.h"
 #include "egoreach/core/ik/limb_pose.h"
 #include "egoreach/core/simulation/default_humanoid.h"
+#include "egoreach/core/tracking/calibration_postures.h"
 #include "egoreach/core/tracking/headset_calibration.h"
 #include "egoreach/core/tracking/tracking_accuracy.h"
 #include "egoreach/core/tracking/upper_body_solver.h"
@@ -117,9 +120,21 @@ Pose t_pose_of(const Skeleton& skeleton, const Pose& seated) {
   return pose;
 }
 
-// The four postures of a default humanoid of stature h, a few frames each.
+// The two grip movements from `pose` (arms hanging), as calibration_postures.h performs them.
+void add_grip_movements(const Subject& s, const Pose& pose, CalibrationSamples& samples) {
+  auto performer = PosturePerformer::create(s.skeleton, pose, s.mounts);
+  if (!performer)
+    qFatal("%s", performer.error().c_str());
+  samples.turn_wrists =
+      performer.value().perform(CalibrationPosture::kTurnWrists, 180, 90.0).value();
+  samples.bend_elbows =
+      performer.value().perform(CalibrationPosture::kBendElbows, 225, 90.0).value();
+}
+
+// The six postures of a default humanoid of stature h, a few frames each for the held ones.
 CalibrationSamples synthetic_samples(const Subject& s, const Pose& seated, int frames) {
   CalibrationSamples samples;
+  add_grip_movements(s, seated, samples);
   const Pose out = t_pose_of(s.skeleton, seated);
   const Pose touch_left = touch_shoulder(s, seated, kRight).value();
   const Pose touch_right = touch_shoulder(s, seated, kLeft).value();
@@ -253,12 +268,33 @@ void TestHeadsetCalibration::noisy_samples_and_glances_still_calibrate() {
   QVERIFY(std::abs(a.stature_m - b.stature_m) < 0.01f);
 }
 
+namespace {
+void check_recording_calibration(const BvhMotion& motion, const BodyModel& body,
+                                 const GripHold& hold);
+}  // namespace
+
 void TestHeadsetCalibration::recording_calibrates_and_meets_the_targets() {
   EGOREACH_REQUIRE_MOCAP();
   const BvhMotion motion = test::load_motion("source_animation-boca.bvh");
   const BodyModel body = test::load_calibrated_body(motion, "source_surface.csv");
-  // Frame 0 is the T-pose the mounts are read in.
-  const Subject s = make_subject(motion.skeleton, motion.pose_at(0), body);
+  // The default hold, the controller 1 cm deeper and turned 10 degrees about the palm's
+  // normal, and a corner of the grid of grip_offset's test: the calibration measures each.
+  const float deg = 3.14159265f / 180.0f;
+  for (const GripHold& hold : {GripHold{}, GripHold{0.01f, 0.0f, 0.0f, 10.0f * deg, 0.0f},
+                               GripHold{-0.02f, 0.015f, 20.0f * deg, -20.0f * deg, 20.0f * deg}}) {
+    check_recording_calibration(motion, body, hold);
+    if (QTest::currentTestFailed())
+      return;
+  }
+}
+
+namespace {
+
+void check_recording_calibration(const BvhMotion& motion, const BodyModel& body,
+                                 const GripHold& hold) {
+  // Frame 0 is the T-pose the mounts are read in; the patient holds the controllers so.
+  Subject s = make_subject(motion.skeleton, motion.pose_at(0), body);
+  hold_grips(hold, s.mounts);
   // Frames 0-39: arms out; 160-199: arms hanging, sitting still. The touches are made from
   // the hanging frames.
   CalibrationSamples samples;
@@ -272,6 +308,24 @@ void TestHeadsetCalibration::recording_calibrates_and_meets_the_targets() {
     samples.upright.push_back(devices_of(s, pose));
     samples.touch_left_shoulder.push_back(devices_of(s, touch_shoulder(s, pose, kRight).value()));
     samples.touch_right_shoulder.push_back(devices_of(s, touch_shoulder(s, pose, kLeft).value()));
+  }
+  motion.pose_at(180, pose);
+  add_grip_movements(s, pose, samples);
+  // A headset's jitter on every sample: 2 mm and 1 degree.
+  std::mt19937 rng(23);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  for (auto* posture :
+       {&samples.upright, &samples.arms_out, &samples.touch_left_shoulder,
+        &samples.touch_right_shoulder, &samples.turn_wrists, &samples.bend_elbows}) {
+    for (TrackedDevices& d : *posture) {
+      for (DevicePose* device : {&d.head, &d.grip[kLeft], &d.grip[kRight]}) {
+        device->position_m += 0.002f * glm::vec3(n(rng), n(rng), n(rng));
+        device->orientation =
+            glm::normalize(glm::angleAxis(glm::radians(1.0f) * n(rng),
+                                          glm::normalize(glm::vec3(n(rng), n(rng), n(rng)))) *
+                           device->orientation);
+      }
+    }
   }
   auto calibration = calibrate_in_headset(samples);
   QVERIFY2(calibration, calibration ? "" : calibration.error().c_str());
@@ -319,13 +373,39 @@ void TestHeadsetCalibration::recording_calibrates_and_meets_the_targets() {
   const ErrorStats elbow = pooled_errors(recorded, rebuilt, 0, elbows);
   const ErrorStats wrist = pooled_errors(recorded, rebuilt, 0, wrists);
   qInfo(
-      "calibrated skeleton, mean / p95: wrist %.4f / %.4f m, shoulder %.4f / %.4f m, elbow "
+      "hold %.3f m %.3f m %.0f %.0f %.0f degrees; calibrated skeleton, mean / p95: wrist %.4f / "
+      "%.4f m, shoulder %.4f / %.4f m, elbow "
       "%.4f / %.4f m",
-      wrist.mean_m, wrist.p95_m, shoulder.mean_m, shoulder.p95_m, elbow.mean_m, elbow.p95_m);
+      double(hold.depth_m), double(hold.lateral_m), double(glm::degrees(hold.roll_rad)),
+      double(glm::degrees(hold.pitch_rad)), double(glm::degrees(hold.yaw_rad)), wrist.mean_m,
+      wrist.p95_m, shoulder.mean_m, shoulder.p95_m, elbow.mean_m, elbow.p95_m);
   QVERIFY(wrist.mean_m <= 0.01 && wrist.p95_m <= 0.01);
   QVERIFY(shoulder.mean_m <= 0.03);
   QVERIFY(elbow.mean_m <= 0.05 && elbow.p95_m <= 0.08);
+  // The hold as measured: the wrist within 4 mm, the forearm's direction within 2 degrees of
+  // the forearm of frame 180, the pose the movements started from (its wrist is not as
+  // straight as frame 0's, which the default mount is read in).
+  motion.pose_at(180, pose);
+  compute_global_transforms(motion.skeleton, pose, global);
+  for (const int side : {kLeft, kRight}) {
+    const GripOffset truth = held_grip_offset(nominal_grip_offset({}, side), hold);
+    const GripOffset& measured = c.grips[side];
+    const glm::vec3 forearm =
+        joint_at(s, pose, side == kLeft ? HumanoidJoint::kLeftHand : HumanoidJoint::kRightHand) -
+        joint_at(s, pose,
+                 side == kLeft ? HumanoidJoint::kLeftLowerArm : HumanoidJoint::kRightLowerArm);
+    const DevicePose grip = mounted_pose(s.mounts.grip[side], global);
+    const glm::vec3 forearm_in_grip = glm::conjugate(grip.orientation) * glm::normalize(forearm);
+    const float wrist_m = glm::distance(truth.wrist_in_grip_m, measured.wrist_in_grip_m);
+    const float distal_deg =
+        glm::degrees(std::acos(std::min(1.0f, glm::dot(forearm_in_grip, measured.distal))));
+    qInfo("  side %d: the wrist measured %.4f m off, the forearm %.2f degrees", side,
+          double(wrist_m), double(distal_deg));
+    QVERIFY(wrist_m < 0.004f && distal_deg < 2.0f);
+  }
 }
+
+}  // namespace
 
 void TestHeadsetCalibration::bad_postures_are_refused_by_name() {
   const Synthetic p = synthetic(1.7f);

@@ -4,8 +4,10 @@
 // trackers on the elbows, chest and waist, better; the recording's hand-to-face contacts
 // (made true touches by the limb IK, face_touches.h) still contacts on the reconstruction.
 // A patient holding the controller differently from the calibrated mount moves the wrist by
-// exactly that difference, and the elbow by a bounded amount. Bad first frames are refused by
-// frame.
+// exactly that difference, and the elbow by a bounded amount; once the calibration measures
+// the grips (the two grip movements from the first frame), every recording meets the targets
+// again with the controllers held off the default, and the face touches stay contacts. Bad
+// first frames are refused by frame.
 #include <QtTest>
 
 #include <QDir>
@@ -27,6 +29,7 @@ class TestHeadsetReplay : public QObject {
   void trackers_do_better();
   void face_contacts_stay_contacts();
   void a_differently_held_controller_moves_the_wrist_by_the_difference();
+  void measured_grips_meet_the_targets_on_every_recording();
   void the_reconstruction_is_handed_over_frame_by_frame();
   void a_first_frame_without_directions_is_refused();
 };
@@ -193,6 +196,66 @@ void TestHeadsetReplay::a_differently_held_controller_moves_the_wrist_by_the_dif
   // (the calibrated mount) to about 5 cm. Bounded, not the target: measuring that angle needs a
   // posture that shows the forearm.
   QVERIFY(elbow_mean_m <= 0.08);
+}
+
+void TestHeadsetReplay::measured_grips_meet_the_targets_on_every_recording() {
+  EGOREACH_REQUIRE_MOCAP();
+  const float deg = 3.14159265f / 180.0f;
+  const GripHold holds[] = {{0.01f, 0.0f, 0.0f, 10.0f * deg, 0.0f},
+                            {0.02f, 0.015f, 20.0f * deg, 20.0f * deg, 20.0f * deg},
+                            {-0.02f, -0.015f, -20.0f * deg, -20.0f * deg, -20.0f * deg}};
+  for (const QString& file : recordings()) {
+    const BvhMotion motion = test::load_motion(qPrintable(file));
+    for (const GripHold& hold : holds) {
+      ReplayOptions options;
+      options.held = hold;
+      auto assumed = replay_through_headset(motion, options);
+      options.measure_grips = true;
+      auto measured = replay_through_headset(motion, options);
+      QVERIFY2(assumed && measured, measured ? "" : measured.error().c_str());
+      const QString what = file + QString(" held %1 m %2 m %3 %4 %5 degrees")
+                                      .arg(hold.depth_m)
+                                      .arg(hold.lateral_m)
+                                      .arg(glm::degrees(hold.roll_rad))
+                                      .arg(glm::degrees(hold.pitch_rad))
+                                      .arg(glm::degrees(hold.yaw_rad));
+      print_table(what + ", the default assumed", assumed.value());
+      print_table(what + ", measured", measured.value());
+      check_targets(measured.value(), what);
+      // The default hold assumed puts the wrist off by the hold's shift.
+      QVERIFY(assumed.value().arm_joints[static_cast<int>(ArmJoint::kWrist)].mean_m > 0.009);
+      QVERIFY(measured.value().measured_grips.has_value());
+      for (const int side : {kLeft, kRight}) {
+        const GripOffset& m = (*measured.value().measured_grips)[side];
+        const GripOffset& truth = measured.value().held_grips[side];
+        QVERIFY2(glm::distance(m.wrist_in_grip_m, truth.wrist_in_grip_m) < 0.001f,
+                 qPrintable(what));
+        QVERIFY2(glm::dot(m.distal, truth.distal) > std::cos(2.0f * deg), qPrintable(what));
+        QVERIFY2(glm::dot(m.palmar, truth.palmar) > std::cos(3.0f * deg), qPrintable(what));
+      }
+    }
+  }
+  // The face touches stay contacts with a measured off-default hold.
+  BvhMotion motion = test::load_motion("source_animation-boca.bvh");
+  const BodyModel body = test::load_calibrated_body(motion, "source_surface.csv");
+  Pose pose = motion.pose_at(0);
+  for (int f = 1; f < motion.frame_count; ++f) {
+    motion.pose_at(f, pose);
+    if (test::touch_the_face(motion.skeleton, body, Effector::kRightHand, pose))
+      motion.set_pose(f, pose);
+  }
+  ReplayOptions options;
+  options.body = &body;
+  options.held = holds[1];
+  options.measure_grips = true;
+  auto result = replay_through_headset(motion, options);
+  QVERIFY(result);
+  const ContactAgreement& right = result.value().contacts[kRight];
+  qInfo("held off the default, measured: contact frames recorded %d, reconstructed %d, kept %d",
+        right.recorded_frames, right.reconstructed_frames, right.kept_frames);
+  QVERIFY(right.recorded_frames >= 100);
+  QCOMPARE(right.kept_frames, right.recorded_frames);
+  check_targets(result.value(), "touched recording, measured grips");
 }
 
 void TestHeadsetReplay::the_reconstruction_is_handed_over_frame_by_frame() {
