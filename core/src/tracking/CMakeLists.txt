@@ -2,6 +2,7 @@
 target_sources(egoreach_core PRIVATE
   body_axes.cpp
   calibration_postures.cpp
+  calibration_sequence.cpp
   elbow_swivel.cpp
   grip_offset.cpp
   headset_calibration.cpp

@@ -13,3 +13,5 @@ egoreach_add_test(test_headset_replay SOURCES test_headset_replay.cpp LIBRARIES 
   LABEL core)
 egoreach_add_test(test_grip_offset SOURCES test_grip_offset.cpp LIBRARIES egoreach::core
   LABEL core)
+egoreach_add_test(test_calibration_sequence SOURCES test_calibration_sequence.cpp
+  LIBRARIES egoreach::core LABEL core)
