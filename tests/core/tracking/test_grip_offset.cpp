@@ -71,6 +71,11 @@ float angle_deg(glm::vec3 a, glm::vec3 b) {
 struct Miss {
   float wrist_m = 0.0f;
   float axes_deg = 0.0f;
+
+  void widen(const Miss& other) {
+    wrist_m = std::max(wrist_m, other.wrist_m);
+    axes_deg = std::max(axes_deg, other.axes_deg);
+  }
 };
 
 Miss miss_of(const GripOffset& measured, const GripOffset& truth) {
@@ -151,8 +156,7 @@ void TestGripOffset::every_hold_of_the_grid_is_measured() {
                                       .arg(side)
                                       .arg(miss.wrist_m)
                                       .arg(miss.axes_deg)));
-              worst.wrist_m = std::max(worst.wrist_m, miss.wrist_m);
-              worst.axes_deg = std::max(worst.axes_deg, miss.axes_deg);
+              worst.widen(miss);
             }
             ++holds;
           }
@@ -188,8 +192,7 @@ void TestGripOffset::jitter_leaves_the_estimate_within_tolerance() {
                               .arg(side)
                               .arg(miss.wrist_m)
                               .arg(miss.axes_deg)));
-      worst.wrist_m = std::max(worst.wrist_m, miss.wrist_m);
-      worst.axes_deg = std::max(worst.axes_deg, miss.axes_deg);
+      worst.widen(miss);
     }
   }
   qInfo("3 mm and 1 degree of jitter: worst miss wrist %.4f m, axes %.2f degrees",
