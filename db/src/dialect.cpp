@@ -121,6 +121,43 @@ std::vector<std::string> Dialect::append_only_guard(std::string_view table) cons
   };
 }
 
+std::vector<std::string> Dialect::replace_column_check(const ColumnCheckChange& change) const {
+  const std::string& t = change.table;
+  if (backend_ == Backend::kSqlite) {
+    const std::string copy = t + "_rebuilt";
+    std::string ddl = change.table_ddl;
+    const std::string_view placeholder = "{TABLE}";
+    ddl.replace(ddl.find(placeholder), placeholder.size(), copy);
+    std::vector<std::string> out = {
+        expand_ddl(ddl),
+        "INSERT INTO " + copy + " (" + change.kept_columns + ") SELECT " + change.kept_columns +
+            " FROM " + t,
+        "DROP TABLE " + t,
+        "ALTER TABLE " + copy + " RENAME TO " + t,
+    };
+    out.insert(out.end(), change.indexes.begin(), change.indexes.end());
+    return out;
+  }
+  const std::string constraint = t + "_" + change.column + "_check";
+  std::vector<std::string> out = {
+      "ALTER TABLE " + t + " DROP CONSTRAINT " + constraint,
+      "ALTER TABLE " + t + " ADD CONSTRAINT " + constraint + " CHECK (" + change.check + ")",
+  };
+  for (const std::string& column : change.added_columns)
+    out.push_back(expand_ddl("ALTER TABLE " + t + " ADD COLUMN " + column));
+  return out;
+}
+
+std::string Dialect::foreign_keys(bool on) const {
+  if (backend_ != Backend::kSqlite)
+    return {};
+  return on ? "PRAGMA foreign_keys = ON" : "PRAGMA foreign_keys = OFF";
+}
+
+std::string Dialect::foreign_key_check() const {
+  return backend_ == Backend::kSqlite ? "PRAGMA foreign_key_check" : "";
+}
+
 std::string Dialect::try_lease(std::string_view key_placeholder) const {
   if (backend_ == Backend::kSqlite)
     return {};

@@ -84,13 +84,18 @@ QJsonObject observation(const QString& patient, const QJsonObject& code, const Q
 
 const char* procedure_status(SessionStatus s) {
   switch (s) {
+    case SessionStatus::kPlanned:
+      return "preparation";
     case SessionStatus::kActive:
       return "in-progress";
     case SessionStatus::kCompleted:
       return "completed";
     case SessionStatus::kAborted:
     case SessionStatus::kInterrupted:
+    case SessionStatus::kStopped:
       return "stopped";
+    case SessionStatus::kCancelled:
+      return "not-done";
   }
   return "unknown";
 }

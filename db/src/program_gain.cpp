@@ -53,4 +53,46 @@ Result<calibration::GainInputs> load_gain_inputs(const Database& db, const Princ
   return inputs;
 }
 
+Result<SessionPlanRequest> next_session_request(const Database& db, const Principal& who,
+                                                std::int64_t patient_id, const std::string& game,
+                                                bool procedure, std::optional<int> trials) {
+  auto program = ProgramRepository(db).active_for_patient(who, patient_id);
+  if (!program)
+    return Error{program.error()};
+  SessionPlanRequest request;
+  request.patient_id = patient_id;
+  request.game = game;
+  request.trials = 10;
+  if (program.value()) {
+    request.program_id = program.value()->id;
+    request.trials = program.value()->data.trials_per_session;
+  }
+  if (trials)
+    request.trials = *trials;
+  if (procedure) {
+    request.gain_policy = "procedure";
+    request.gain_reason = game +
+                          ": each trial's level comes from its procedure, within the "
+                          "safety limits";
+    return request;
+  }
+  auto inputs = load_gain_inputs(db, who, patient_id);
+  if (!inputs)
+    return Error{inputs.error()};
+  const ProgramData rules = program.value() ? program.value()->data : ProgramData{};
+  calibration::GainPolicy policy = calibration::FixedGainPolicy{0.0};
+  calibration::SafetyLimits limits;
+  if (program.value()) {
+    policy = program_gain_policy(rules);
+    limits = program_safety_limits(rules);
+  }
+  auto decision = calibration::decide_session_gain(policy, limits, inputs.value());
+  if (!decision)
+    return make_error("the next session's gain: " + decision.error());
+  request.gain_db = decision.value().gain_db;
+  request.gain_policy = decision.value().policy;
+  request.gain_reason = decision.value().reason;
+  return request;
+}
+
 }  // namespace egoreach::db

@@ -23,7 +23,47 @@ struct Migration {
   Status (*convert)(const Database& db, const std::string& step) = nullptr;
   // Work on the existing rows after the DDL, inside the migration's transaction.
   Status (*rows)(const Database& db, std::string_view where) = nullptr;
+  // Rebuilds a table others refer to (SQLite): foreign keys off around the transaction,
+  // every reference checked before the commit.
+  bool rebuilds_tables = false;
 };
+
+// Foreign keys off for a table rebuild, back on however the migration ends. SQLite ignores
+// the switch inside a transaction, so it brackets the migration's own.
+class ForeignKeysOff {
+ public:
+  ForeignKeysOff(const Database& db, bool off) : db_(off ? &db : nullptr) {
+    if (db_ != nullptr && !db_->dialect().foreign_keys(false).empty())
+      (void)detail::run_plain(*db_, db_->dialect().foreign_keys(false), "foreign keys off");
+  }
+  ~ForeignKeysOff() {
+    if (db_ != nullptr && !db_->dialect().foreign_keys(true).empty())
+      (void)detail::run_plain(*db_, db_->dialect().foreign_keys(true), "foreign keys on");
+  }
+  ForeignKeysOff(const ForeignKeysOff&) = delete;
+  ForeignKeysOff& operator=(const ForeignKeysOff&) = delete;
+
+ private:
+  const Database* db_;
+};
+
+// After a rebuild: every foreign key still finds its row.
+Status check_foreign_keys(const Database& db, std::string_view where) {
+  const std::string check = db.dialect().foreign_key_check();
+  if (check.empty())
+    return {};
+  auto q = detail::run(db, check, {}, std::string(where) + ": foreign key check");
+  if (!q)
+    return make_error(q.error());
+  if (q.value().next()) {
+    return make_error(
+        std::string(where) + ": row " + std::to_string(q.value().value(1).toLongLong()) +
+        " of table " + detail::str(q.value().value(0).toString()) +
+        " refers to a missing row of table " + detail::str(q.value().value(2).toString()) +
+        "; the database is left at its earlier version");
+  }
+  return {};
+}
 
 Status convert_motion_recordings(const Database& db, const std::string& step) {
   auto report = detail::convert_legacy_recordings(db, step);
@@ -40,6 +80,48 @@ Status add_row_checksums(const Database& db, std::string_view where) {
     return s;
   if (const std::string stamp = db.dialect().stamp_application_id(kApplicationId); !stamp.empty()) {
     return detail::run_plain(db, stamp, where);
+  }
+  return {};
+}
+
+// Version 8: sessions the dashboard plans before any game process exists ('planned', then
+// claimed by the game: 'active'; or 'cancelled'), sessions a stop request ended early
+// ('stopped'), and what a planned session plays, fixed when it is planned. SQLite cannot
+// change a CHECK: the table is rebuilt (Dialect::replace_column_check) and every row copied.
+constexpr const char* kSessionsV8 = R"(CREATE TABLE {TABLE} (
+  id {PK},
+  patient_id {INT} NOT NULL REFERENCES patients(id),
+  program_id {INT} REFERENCES programs(id),
+  game {TEXT} NOT NULL,
+  started_by {TEXT} NOT NULL,
+  started_at_ms {INT} NOT NULL,
+  ended_at_ms {INT},
+  status {TEXT} NOT NULL CHECK (status IN ('planned', 'active', 'completed', 'aborted',
+    'interrupted', 'stopped', 'cancelled')),
+  planned_trials {INT} CHECK (planned_trials IS NULL OR planned_trials BETWEEN 1 AND 1000),
+  gain_db {REAL},
+  gain_policy {TEXT},
+  gain_reason {TEXT}
+){STRICT})";
+
+Status add_planned_sessions(const Database& db, std::string_view where) {
+  ColumnCheckChange change;
+  change.table = "sessions";
+  change.column = "status";
+  change.check =
+      "status IN ('planned', 'active', 'completed', 'aborted', 'interrupted', 'stopped', "
+      "'cancelled')";
+  change.table_ddl = kSessionsV8;
+  change.kept_columns =
+      "id, patient_id, program_id, game, started_by, started_at_ms, ended_at_ms, status";
+  change.added_columns = {
+      "planned_trials {INT} CHECK (planned_trials IS NULL OR planned_trials BETWEEN 1 AND 1000)",
+      "gain_db {REAL}", "gain_policy {TEXT}", "gain_reason {TEXT}"};
+  change.indexes = {"CREATE INDEX sessions_by_patient ON sessions(patient_id, started_at_ms)",
+                    "CREATE INDEX sessions_by_status ON sessions(status)"};
+  for (const std::string& sql : db.dialect().replace_column_check(change)) {
+    if (Status s = detail::run_plain(db, sql, where); !s)
+      return s;
   }
   return {};
 }
@@ -243,6 +325,7 @@ const std::vector<Migration>& migrations() {
        false,
        nullptr,
        &add_row_checksums},
+      {8, {}, false, nullptr, &add_planned_sessions, true},
   };
   return list;
 }
@@ -385,6 +468,7 @@ Status migrate(const Database& db, int target_version) {
           return s;
       }
     }
+    const ForeignKeysOff keys_off(db, m.rebuilds_tables);
     auto tx = detail::WriteTransaction::begin(db, step);
     if (!tx)
       return make_error(tx.error());
@@ -419,6 +503,10 @@ Status migrate(const Database& db, int target_version) {
     }
     if (m.rows != nullptr) {
       if (Status s = m.rows(db, step); !s)
+        return s;
+    }
+    if (m.rebuilds_tables) {
+      if (Status s = check_foreign_keys(db, step); !s)
         return s;
     }
     if (Status s = detail::run_plain(db, db.dialect().write_version(m.version), step); !s) {

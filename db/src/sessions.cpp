@@ -1,5 +1,8 @@
 #include "egoreach/db/sessions.h"
 
+#include <array>
+#include <cmath>
+
 #include "egoreach/db/audit_log.h"
 #include "sql.h"
 #include "stored_checksums.h"
@@ -9,7 +12,8 @@ namespace egoreach::db {
 namespace {
 
 constexpr const char* kColumns =
-    "id, patient_id, program_id, game, started_by, started_at_ms, ended_at_ms, status";
+    "id, patient_id, program_id, game, started_by, started_at_ms, ended_at_ms, status, "
+    "planned_trials, gain_db, gain_policy, gain_reason";
 
 // A status the schema's CHECK never lets in can only come from a damaged file.
 Result<Session> read_session(const Database& db, const QSqlQuery& r) {
@@ -25,7 +29,52 @@ Result<Session> read_session(const Database& db, const QSqlQuery& r) {
   if (!status)
     return detail::damaged_row(db, {"sessions", s.id, std::nullopt, std::nullopt, status.error()});
   s.status = status.value();
+  if (const auto trials = detail::opt_int(r.value(8)))
+    s.planned_trials = static_cast<int>(*trials);
+  if (!r.value(9).isNull())
+    s.gain_db = r.value(9).toDouble();
+  s.gain_policy = detail::str(r.value(10).toString());
+  s.gain_reason = detail::str(r.value(11).toString());
   return s;
+}
+
+constexpr std::array kStatuses = {SessionStatus::kPlanned,     SessionStatus::kActive,
+                                  SessionStatus::kCompleted,   SessionStatus::kAborted,
+                                  SessionStatus::kInterrupted, SessionStatus::kStopped,
+                                  SessionStatus::kCancelled};
+
+// The status of a session, for a refusal that names it.
+std::string status_of(const Database& db, std::int64_t session_id, const std::string& where) {
+  auto q = detail::run(db, "SELECT status FROM sessions WHERE id = ?",
+                       {QVariant(static_cast<qlonglong>(session_id))}, where);
+  if (!q || !q.value().next())
+    return {};
+  return detail::str(q.value().value(0).toString());
+}
+
+// Moves a planned session to `status`, setting `time_column` (started_at_ms or ended_at_ms):
+// the WHERE on the status makes it happen once only, whatever the backend's isolation.
+// Gives the session's patient.
+Result<std::int64_t> leave_planned(const Database& db, std::int64_t session_id, const char* status,
+                                   const char* time_column, std::optional<std::int64_t> at_ms,
+                                   const std::string& where) {
+  auto q =
+      detail::run(db,
+                  std::string("UPDATE sessions SET status = '") + status + "', " + time_column +
+                      " = ? WHERE id = ? AND status = 'planned' RETURNING patient_id",
+                  {QVariant(static_cast<qlonglong>(at_ms ? *at_ms : detail::now_ms())),
+                   QVariant(static_cast<qlonglong>(session_id))},
+                  where);
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next()) {
+    const std::string now = status_of(db, session_id, where);
+    return make_error(
+        where + (now.empty() ? ": no such session" : ": it is not planned (it is " + now + ")"));
+  }
+  const std::int64_t patient = q.value().value(0).toLongLong();
+  q.value().finish();
+  return patient;
 }
 
 Result<std::vector<std::int64_t>> active_sessions(const Database& db) {
@@ -60,6 +109,8 @@ Result<std::vector<std::int64_t>> abandoned(const Database& db) {
 
 std::string_view session_status_name(SessionStatus status) {
   switch (status) {
+    case SessionStatus::kPlanned:
+      return "planned";
     case SessionStatus::kActive:
       return "active";
     case SessionStatus::kCompleted:
@@ -68,32 +119,27 @@ std::string_view session_status_name(SessionStatus status) {
       return "aborted";
     case SessionStatus::kInterrupted:
       return "interrupted";
+    case SessionStatus::kStopped:
+      return "stopped";
+    case SessionStatus::kCancelled:
+      return "cancelled";
   }
   return "unknown";
 }
 
 Result<SessionStatus> parse_session_status(std::string_view name) {
-  for (SessionStatus s : {SessionStatus::kActive, SessionStatus::kCompleted,
-                          SessionStatus::kAborted, SessionStatus::kInterrupted}) {
+  for (SessionStatus s : kStatuses) {
     if (session_status_name(s) == name)
       return s;
   }
   return make_error("unknown session status '" + std::string(name) + "'");
 }
 
-Result<RunningSession> SessionRepository::start(const Principal& who, std::int64_t patient_id,
-                                                std::optional<std::int64_t> program_id,
-                                                const std::string& game,
-                                                std::optional<std::int64_t> at_ms) {
-  if (Status s = require_patient_access(who, patient_id, "start a session"); !s) {
-    return make_error(s.error());
-  }
+Status SessionRepository::check_request(const Principal& who, std::int64_t patient_id,
+                                        std::optional<std::int64_t> program_id,
+                                        const std::string& game, const std::string& where) const {
   if (game.empty())
     return make_error("session: field game is empty");
-  const std::string where = "table sessions: start";
-  auto tx = detail::WriteTransaction::begin(db_, where);
-  if (!tx)
-    return make_error(tx.error());
   auto patient = detail::run(db_, "SELECT 1 FROM patients WHERE id = ?",
                              {QVariant(static_cast<qlonglong>(patient_id))}, where);
   if (!patient)
@@ -122,6 +168,22 @@ Result<RunningSession> SessionRepository::start(const Principal& who, std::int64
     return make_error("permission denied: " + who.describe() +
                       " may start only a prescribed game (no program given)");
   }
+  return {};
+}
+
+Result<RunningSession> SessionRepository::start(const Principal& who, std::int64_t patient_id,
+                                                std::optional<std::int64_t> program_id,
+                                                const std::string& game,
+                                                std::optional<std::int64_t> at_ms) {
+  if (Status s = require_patient_access(who, patient_id, "start a session"); !s) {
+    return make_error(s.error());
+  }
+  const std::string where = "table sessions: start";
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  if (Status s = check_request(who, patient_id, program_id, game, where); !s)
+    return make_error(s.error());
   auto id = detail::insert_returning_id(
       db_,
       "INSERT INTO sessions (patient_id, program_id, game, started_by, started_at_ms, status) "
@@ -148,11 +210,104 @@ Result<RunningSession> SessionRepository::start(const Principal& who, std::int64
   return RunningSession{id.value(), patient_id, std::move(lease.value())};
 }
 
+Result<std::int64_t> SessionRepository::plan(const Principal& who,
+                                             const SessionPlanRequest& request,
+                                             std::optional<std::int64_t> at_ms) {
+  if (Status s = require_patient_access(who, request.patient_id, "plan a session"); !s)
+    return make_error(s.error());
+  const std::string where = "table sessions: plan";
+  if (request.trials < 1 || request.trials > 1000) {
+    return make_error(where + ": field trials is " + std::to_string(request.trials) +
+                      ", expected 1 to 1000");
+  }
+  if (!std::isfinite(request.gain_db))
+    return make_error(where + ": field gain_db is not a finite number");
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  if (Status s = check_request(who, request.patient_id, request.program_id, request.game, where);
+      !s)
+    return make_error(s.error());
+  auto id = detail::insert_returning_id(
+      db_,
+      "INSERT INTO sessions (patient_id, program_id, game, started_by, started_at_ms, status, "
+      "planned_trials, gain_db, gain_policy, gain_reason) "
+      "VALUES (?, ?, ?, ?, ?, 'planned', ?, ?, ?, ?)",
+      {QVariant(static_cast<qlonglong>(request.patient_id)), detail::opt(request.program_id),
+       detail::qs(request.game), detail::qs(who.describe()),
+       QVariant(static_cast<qlonglong>(at_ms ? *at_ms : detail::now_ms())),
+       QVariant(request.trials), QVariant(request.gain_db), detail::qs(request.gain_policy),
+       detail::qs(request.gain_reason)},
+      where);
+  if (!id)
+    return make_error(id.error());
+  AuditLog audit(db_);
+  if (Status s = audit.append(
+          who, "insert", "sessions", id.value(), request.patient_id,
+          "planned: game '" + request.game + "', " + std::to_string(request.trials) + " trials");
+      !s) {
+    return make_error(s.error());
+  }
+  if (Status s = tx.value().commit(); !s)
+    return make_error(s.error());
+  return id.value();
+}
+
+Result<RunningSession> SessionRepository::claim(const Principal& who, std::int64_t session_id,
+                                                std::optional<std::int64_t> at_ms) {
+  const std::string where = "table sessions: claim session " + std::to_string(session_id);
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  auto found = get(who, session_id);
+  if (!found)
+    return make_error(found.error());
+  if (found.value().status != SessionStatus::kPlanned) {
+    return make_error(where + ": it is not planned (it is " +
+                      std::string(session_status_name(found.value().status)) + ")");
+  }
+  auto patient = leave_planned(db_, session_id, "active", "started_at_ms", at_ms, where);
+  if (!patient)
+    return make_error(patient.error());
+  auto lease = SessionLease::acquire(db_, session_id);
+  if (!lease)
+    return make_error(lease.error());
+  AuditLog audit(db_);
+  if (Status s = audit.append(who, "update", "sessions", session_id, patient.value(),
+                              "status active: claimed by its game");
+      !s) {
+    return make_error(s.error());
+  }
+  if (Status s = tx.value().commit(); !s)
+    return make_error(s.error());
+  return RunningSession{session_id, patient.value(), std::move(lease.value())};
+}
+
+Status SessionRepository::cancel(const Principal& who, std::int64_t session_id,
+                                 std::optional<std::int64_t> at_ms) {
+  if (Status s = require_staff(who, "cancel a session"); !s)
+    return s;
+  const std::string where = "table sessions: cancel session " + std::to_string(session_id);
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  auto patient = leave_planned(db_, session_id, "cancelled", "ended_at_ms", at_ms, where);
+  if (!patient)
+    return make_error(patient.error());
+  AuditLog audit(db_);
+  if (Status s =
+          audit.append(who, "update", "sessions", session_id, patient.value(), "status cancelled");
+      !s)
+    return s;
+  return tx.value().commit();
+}
+
 Status SessionRepository::finish(const Principal& who, RunningSession& session,
                                  SessionStatus status, std::optional<std::int64_t> at_ms) {
-  if (status == SessionStatus::kActive) {
+  if (status == SessionStatus::kActive || status == SessionStatus::kPlanned ||
+      status == SessionStatus::kCancelled) {
     return make_error("session " + std::to_string(session.id) +
-                      ": can end only completed, aborted or interrupted");
+                      ": can end only completed, aborted, interrupted or stopped");
   }
   if (Status s = require_patient_access(who, session.patient_id, "end a session"); !s)
     return s;

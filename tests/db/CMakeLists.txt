@@ -23,12 +23,12 @@ egoreach_target_warnings(egoreach_db_test_worker)
 
 foreach(unit schema accounts roles audit repositories motion_format motion_migration
         motion_bvh_export recording_writer backup csv_export fhir_export crash_safety
-        two_processes row_checksums read_only_open restore)
+        two_processes row_checksums read_only_open restore planned_sessions)
   egoreach_add_test(test_db_${unit} SOURCES test_${unit}.cpp
     LIBRARIES egoreach::db egoreach_db_test_support LABEL db)
 endforeach()
 
-foreach(t test_db_crash_safety test_db_two_processes)
+foreach(t test_db_crash_safety test_db_two_processes test_db_planned_sessions)
   add_dependencies(${t} egoreach_db_test_worker)
   target_compile_definitions(${t} PRIVATE
     EGOREACH_DB_TEST_WORKER="$<TARGET_FILE:egoreach_db_test_worker>")

@@ -8,11 +8,16 @@
 //   dashboard DB PATIENT SECONDS   read the patient list and progress and change the
 //                                  patient's notes every fifth read, for SECONDS (and at
 //                                  least kMinimumRounds reads), print "done reads R writes W".
+//   claim DB FIRST LAST GO         once the file GO exists, claim the planned sessions FIRST
+//                                  to LAST in order, printing "claimed N" (then finishing it
+//                                  as completed) or "refused N <message>" for each.
 // Any error: "error <message>" on stdout and exit status 1.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <thread>
 
 #include "egoreach/db/patients.h"
 #include "egoreach/db/recording_writer.h"
@@ -133,6 +138,28 @@ int dashboard(const std::string& path, std::int64_t patient, double seconds) {
   return 0;
 }
 
+int claim(const std::string& path, std::int64_t first, std::int64_t last, const std::string& go) {
+  const Principal who = Principal::local_operator();
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  if (!db)
+    return fail(db.error());
+  SessionRepository sessions(db.value());
+  while (!std::filesystem::exists(go))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (std::int64_t id = first; id <= last; ++id) {
+    auto running = sessions.claim(who, id);
+    if (!running) {
+      std::printf("refused %lld %s\n", static_cast<long long>(id), running.error().c_str());
+      continue;
+    }
+    std::printf("claimed %lld\n", static_cast<long long>(id));
+    if (Status s = sessions.finish(who, running.value(), SessionStatus::kCompleted); !s)
+      return fail(s.error());
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,6 +167,11 @@ int main(int argc, char** argv) {
     return fail("usage: db_test_worker MODE DB PATIENT [SECONDS]");
   const std::string mode = argv[1];
   const std::string path = argv[2];
+  if (mode == "claim") {
+    if (argc < 6)
+      return fail("usage: db_test_worker claim DB FIRST LAST GO");
+    return claim(path, std::atoll(argv[3]), std::atoll(argv[4]), argv[5]);
+  }
   const std::int64_t patient = std::atoll(argv[3]);
   if (mode == "crash-writer")
     return crash_writer(path, patient);

@@ -10,6 +10,17 @@
 
 namespace egoreach::db {
 
+// A new CHECK on one column of a table, with columns added (portable DDL placeholders).
+struct ColumnCheckChange {
+  std::string table;
+  std::string column;
+  std::string check;         // the column's new CHECK expression
+  std::string table_ddl;     // the whole new definition, "{TABLE}" for the table's name
+  std::string kept_columns;  // the columns the table had, comma-separated
+  std::vector<std::string> added_columns;  // "name type [constraints]"
+  std::vector<std::string> indexes;        // the table's CREATE INDEX statements
+};
+
 enum class Backend { kSqlite, kPostgres };
 
 class Dialect {
@@ -45,6 +56,18 @@ class Dialect {
   // Serialises concurrent migrations inside the migration transaction (empty: none needed,
   // BEGIN IMMEDIATE already does it on SQLite).
   std::string lock_for_migration() const;
+
+  // Changes a column's CHECK and adds columns. SQLite cannot alter a constraint: a copy of
+  // the table is created from table_ddl, the rows copied, the table dropped, the copy renamed
+  // and its indexes created again (run with foreign keys off, see foreign_keys()).
+  // PostgreSQL drops and adds the column's constraint "<table>_<column>_check" (the name it
+  // gave the column's inline CHECK) and adds the columns.
+  std::vector<std::string> replace_column_check(const ColumnCheckChange& change) const;
+  // Turns foreign key enforcement on or off for the connection, outside any transaction
+  // (empty on PostgreSQL, whose DDL keeps references), and lists every row whose reference
+  // is broken: table, rowid, referred table (empty on PostgreSQL, which never lets one in).
+  std::string foreign_keys(bool on) const;
+  std::string foreign_key_check() const;
 
   // Statements that make `table` append-only: UPDATE and DELETE abort inside the database.
   std::vector<std::string> append_only_guard(std::string_view table) const;

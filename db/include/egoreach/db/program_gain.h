@@ -10,12 +10,15 @@
 // max change between sessions 1 dB (the program has no such field yet).
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "egoreach/core/calibration/gain_policy.h"
 #include "egoreach/core/result.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/principal.h"
 #include "egoreach/db/programs.h"
+#include "egoreach/db/sessions.h"
 
 namespace egoreach::db {
 
@@ -26,5 +29,16 @@ calibration::SafetyLimits program_safety_limits(const ProgramData& program);
 // trials, oldest first. Staff, or the kiosk of that patient.
 Result<calibration::GainInputs> load_gain_inputs(const Database& db, const Principal& who,
                                                  std::int64_t patient_id);
+
+// What the patient's next session of `game` will play, for SessionRepository::plan: the
+// active program's trials (10 without a program) unless `trials` is given, and the gain
+// its policy decides now from these inputs; without a program a fixed 0 dB within the
+// default limits. A game whose procedure sets each trial's level itself (the calibration:
+// `procedure`) has no session gain: 0 dB, policy "procedure". Errors: a policy that cannot
+// decide (a JND-relative policy before any calibration), a database error.
+Result<SessionPlanRequest> next_session_request(const Database& db, const Principal& who,
+                                                std::int64_t patient_id, const std::string& game,
+                                                bool procedure,
+                                                std::optional<int> trials = std::nullopt);
 
 }  // namespace egoreach::db
