@@ -1,7 +1,8 @@
 # The executables. egoreach-cli is the stable command-line interface of SPEC section 8.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/egoreach/version.h @ONLY)
 
-# Headless sessions: the database-backed trial sink and the session wiring (games + db).
+# Headless sessions: the database-backed trial sink and the session wiring (games + db),
+# with the JSON writer its progress lines share with egoreach-cli.
 add_library(egoreach_session STATIC
   session/database_trial_sink.cpp
   session/trial_details_json.cpp
@@ -10,6 +11,9 @@ add_library(egoreach_session STATIC
   session/headless_session.cpp
   session/calibration_result.cpp
   session/demo_sessions.cpp
+  session/progress_lines.cpp
+  session/stoppable_clock.cpp
+  cli/json_writer.cpp
 )
 add_library(egoreach::session ALIAS egoreach_session)
 target_include_directories(egoreach_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,7 +22,6 @@ egoreach_target_warnings(egoreach_session)
 
 add_library(egoreach_cli_commands STATIC
   cli/argument_list.cpp
-  cli/json_writer.cpp
   cli/commands/motion_options.cpp
   cli/commands/distort_command.cpp
   cli/commands/encode_command.cpp

@@ -7,7 +7,14 @@
 // therapist's spectator window when there is a display; --desktop plays in a window (the
 // mouse or --motion drives the hand); --headless shows nothing: a simulated patient (or
 // --motion) plays through the real game code and database writes.
+// --session ID plays the session the dashboard planned (its trials and gain; JSON progress
+// lines, session/progress_lines.h). SIGTERM or SIGINT stops the session at the next frame:
+// the trial under way is dropped, the committed ones kept, the session ends 'stopped'.
+// Exit status: 0 completed, 1 an error (refused, or the session aborted or interrupted),
+// 2 a usage error, 3 stopped on request.
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -25,6 +32,25 @@
 #include "session/headless_session.h"
 
 namespace {
+
+constexpr int kExitStopped = 3;
+
+// Set by SIGTERM or SIGINT; the session's clock reads it every frame (lock-free, so a
+// signal handler may store it).
+std::atomic<bool> stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void request_stop(int /*signal*/) {
+  stop_requested.store(true, std::memory_order_relaxed);
+}
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+}
 
 int fail(const std::string& message, int status = 1) {
   std::fprintf(stderr, "egoreach-play: %s\n", message.c_str());
@@ -62,20 +88,23 @@ int main(int argc, char** argv) {
   const bool desktop = args.has("desktop");
   if (!args.value("game") || !args.value("db") || !args.value("patient"))
     return fail(
-        "usage: egoreach-play --game NAME --db PATH --patient ID [--xr | --desktop | "
-        "--headless] [--motion FILE.bvh] [--trials N] [--seed S] | --list-games",
+        "usage: egoreach-play --game NAME --db PATH --patient ID [--session ID] [--xr | "
+        "--desktop | --headless] [--motion FILE.bvh] [--trials N] [--seed S] | --list-games",
         2);
   if (!headless && !desktop && args.value("motion"))
     return fail(
         "--motion drives the hand in --desktop and --headless; in --xr the headset does (a "
         "simulated runtime replays a recording from EGOREACH_SIMXR_MOTION)",
         2);
-  if (args.value("session"))
-    return fail(
-        "--session: playing a session the dashboard already started is not available in "
-        "this build; egoreach-play starts its own session");
-
   session::HeadlessOptions options;
+  if (args.value("session")) {
+    auto id = args.integer("session");
+    if (!id)
+      return fail(id.error(), 2);
+    if (args.value("trials"))
+      return fail("--trials: a planned session's trials are fixed when it is planned", 2);
+    options.session_id = id.value();
+  }
   auto patient = args.integer("patient");
   if (!patient)
     return fail(patient.error(), 2);
@@ -94,6 +123,8 @@ int main(int argc, char** argv) {
     options.seed = static_cast<std::uint64_t>(seed.value());
   }
   options.motion_bvh = args.value("motion");
+  install_stop_handlers();
+  options.stop = &stop_requested;
 
   db::OpenOptions open;
   open.create_if_missing = false;
@@ -129,5 +160,5 @@ int main(int argc, char** argv) {
   if (!result)
     return fail(result.error());
   session::print_session_summary(stdout, result.value());
-  return 0;
+  return result.value().stopped ? kExitStopped : 0;
 }

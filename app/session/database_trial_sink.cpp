@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "session/progress_lines.h"
 #include "session/trial_details_json.h"
 
 namespace egoreach::session {
@@ -51,8 +52,11 @@ Result<std::unique_ptr<DatabaseTrialSink>> DatabaseTrialSink::start(const db::Da
                                                                     const SinkOptions& options) {
   if (options.joint_count == 0)
     return make_error("session: the tracked skeleton has no joints");
-  auto running = db::SessionRepository(database).start(who, options.patient_id, options.program_id,
-                                                       options.game, options.session_start_ms);
+  db::SessionRepository sessions(database);
+  auto running = options.planned_session_id
+                     ? sessions.claim(who, *options.planned_session_id, options.session_start_ms)
+                     : sessions.start(who, options.patient_id, options.program_id, options.game,
+                                      options.session_start_ms);
   if (!running)
     return Error{running.error()};
   db::RecordingOptions recording;
@@ -87,6 +91,7 @@ DatabaseTrialSink::~DatabaseTrialSink() {
 
 void DatabaseTrialSink::on_frame(const games::FrameSample& frame) {
   last_frame_s_ = frame.time_s;
+  last_trial_ = frame.trial;
   const std::size_t n = std::min(joints_.size(), frame.tracked_global.size());
   for (std::size_t j = 0; j < n; ++j) {
     joints_[j].position_world_m = frame.tracked_global[j].translation_m;
@@ -96,11 +101,26 @@ void DatabaseTrialSink::on_frame(const games::FrameSample& frame) {
   (void)collect(false);
 }
 
+void DatabaseTrialSink::announce_target(const games::SceneTarget& target) {
+  if (options_.planned_session_id && options_.progress != nullptr)
+    print_target_line(options_.progress, running_.id, last_trial_ + 1, target);
+}
+
 Status DatabaseTrialSink::on_trial(const games::TrialResult& trial) {
   if (Status s = collect(false); !s)
     return s;
-  pending_.push_back({trial.index + 1, writer_->end_trial(to_db_trial(trial, running_.id,
-                                                                      options_.session_start_ms))});
+  const db::TrialRecord record = to_db_trial(trial, running_.id, options_.session_start_ms);
+  // What the progress line tells, without the details (kilobytes of JSON).
+  db::TrialRecord summary;
+  summary.session_id = record.session_id;
+  summary.trial_index = record.trial_index;
+  summary.success = record.success;
+  summary.gain_db = record.gain_db;
+  summary.movement_time_s = record.movement_time_s;
+  summary.peak_speed_m_s = record.peak_speed_m_s;
+  summary.path_length_ratio = record.path_length_ratio;
+  summary.sparc = record.sparc;
+  pending_.push_back({trial.index + 1, summary, writer_->end_trial(record)});
   return {};
 }
 
@@ -115,7 +135,9 @@ Status DatabaseTrialSink::collect(bool wait) {
         failure_ = "trial " + std::to_string(next.number) + " was not committed: " + id.error();
     } else {
       ++committed_;
-      if (options_.progress != nullptr) {
+      if (options_.progress != nullptr && options_.planned_session_id) {
+        print_trial_line(options_.progress, options_.trials, committed_, next.trial);
+      } else if (options_.progress != nullptr) {
         std::fprintf(options_.progress, "committed trial %d\n", next.number);
         std::fflush(options_.progress);
       }
@@ -133,9 +155,13 @@ Status DatabaseTrialSink::finish(db::SessionStatus status, double end_time_s) {
   writer_.reset();  // its thread and connection end before the session does
   finished_ = true;
   // A session that lost a trial did not complete.
+  const db::SessionStatus final_status = collected.ok() ? status : db::SessionStatus::kAborted;
   const Status ended = db::SessionRepository(database_).finish(
-      who_, running_, collected.ok() ? status : db::SessionStatus::kAborted,
-      to_ms(options_.session_start_ms, end_time_s));
+      who_, running_, final_status, to_ms(options_.session_start_ms, end_time_s));
+  if (options_.planned_session_id && options_.progress != nullptr && ended.ok()) {
+    print_end_line(options_.progress, running_.id, db::session_status_name(final_status),
+                   committed_);
+  }
   if (!collected)
     return collected;
   return ended;
@@ -149,6 +175,12 @@ Status DatabaseTrialSink::abort() {
   if (finished_)
     return {};
   return finish(db::SessionStatus::kAborted, last_frame_s_);
+}
+
+Status DatabaseTrialSink::stop() {
+  if (finished_)
+    return {};
+  return finish(db::SessionStatus::kStopped, last_frame_s_);
 }
 
 Status DatabaseTrialSink::interrupt() {

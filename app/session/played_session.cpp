@@ -3,18 +3,69 @@
 #include <chrono>
 #include <cmath>
 
+#include "egoreach/db/sessions.h"
 #include "framework/session_runner.h"
 #include "game_registry.h"
+#include "session/announcing_input.h"
 #include "session/database_trial_sink.h"
+#include "session/progress_lines.h"
+#include "session/stoppable_clock.h"
 
 namespace egoreach::session {
 
+namespace {
+
+// A planned session this process may play, or why not (naming the session).
+Result<db::Session> planned_session(const db::Database& database, const db::Principal& who,
+                                    const SessionOptions& options) {
+  const std::string name = "session " + std::to_string(*options.session_id);
+  auto found = db::SessionRepository(database).get(who, *options.session_id);
+  if (!found)
+    return make_error(name + ": " + found.error());
+  const db::Session& s = found.value();
+  if (s.patient_id != options.patient_id) {
+    return make_error(name + " is a session of patient " + std::to_string(s.patient_id) +
+                      ", not of patient " + std::to_string(options.patient_id) + " (--patient)");
+  }
+  if (s.game != options.game) {
+    return make_error(name + " is a session of game '" + s.game + "', not of '" + options.game +
+                      "' (--game)");
+  }
+  if (s.status != db::SessionStatus::kPlanned || !s.planned_trials || !s.gain_db) {
+    return make_error(
+        name + " is not planned (it is " + std::string(db::session_status_name(s.status)) +
+        "): only a session the dashboard planned and nobody played yet can be played");
+  }
+  return found;
+}
+
+}  // namespace
+
 Result<SessionResult> run_session(const db::Database& database, const db::Principal& who,
                                   const SessionOptions& options, PlayMode& mode) {
+  std::optional<db::Session> planned;
+  if (options.session_id) {
+    auto found = planned_session(database, who, options);
+    if (!found)
+      return Error{found.error()};
+    planned = std::move(found).value();
+  }
   auto plan = plan_session(database, who, options.patient_id, options.trials, options.seed);
   if (!plan)
     return Error{plan.error()};
-  const SessionPlan& p = plan.value();
+  SessionPlan& p = plan.value();
+  calibration::GainDecision planned_gain;
+  if (planned) {
+    // What the session was planned with, not what the program says now. The planned gain
+    // was decided from these same inputs and limits, so the fixed policy keeps it (unless
+    // the limits were tightened since: they win).
+    p.program_id = planned->program_id;
+    p.prescription.trials = *planned->planned_trials;
+    p.prescription.policy = calibration::FixedGainPolicy{*planned->gain_db};
+    planned_gain.gain_db = *planned->gain_db;
+    planned_gain.policy = planned->gain_policy;
+    planned_gain.reason = planned->gain_reason;
+  }
   if (Status ready = mode.prepare(p); !ready)
     return Error{ready.error()};
   const Skeleton& skeleton = mode.input().skeleton();
@@ -40,15 +91,41 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
   sink_options.joint_count = static_cast<std::uint16_t>(skeleton.joint_count());
   sink_options.skeleton = skeleton;
   sink_options.progress = options.progress;
+  sink_options.planned_session_id = options.session_id;
+  sink_options.trials = p.prescription.trials;
   auto sink = DatabaseTrialSink::start(database, who, sink_options);
   if (!sink)
     return Error{sink.error()};
+  if (planned && options.progress != nullptr) {
+    print_session_line(options.progress, sink.value()->session_id(), options.game,
+                       p.prescription.trials, planned_gain);
+  }
 
   games::RunnerOptions runner_options;
   runner_options.presenter = mode.presenter();
-  games::SessionRunner runner(mode.body(), *game.value(), mode.input(), mode.clock(), *sink.value(),
+  StoppableClock clock(mode.clock(), options.stop);
+  DatabaseTrialSink* announcer = sink.value().get();
+  AnnouncingInput input(mode.input(), [announcer](const games::SceneTarget& target) {
+    announcer->announce_target(target);
+  });
+  games::SessionRunner runner(mode.body(), *game.value(), input, clock, *sink.value(),
                               runner_options);
   auto report = runner.run(p.prescription, setup.hand);
+  if (!report && clock.stopped()) {
+    // A stop request is a normal end: the committed trials are the session.
+    const Status ended = sink.value()->stop();
+    mode.finish();
+    if (!ended)
+      return make_error(report.error() + "; " + ended.error());
+    SessionResult result;
+    result.session_id = sink.value()->session_id();
+    result.stopped = true;
+    result.report.game = options.game;
+    result.report.trials = sink.value()->committed();
+    result.report.gain = planned_gain;
+    result.dropped_frames = sink.value()->dropped_frames();
+    return result;
+  }
   if (!report) {
     const std::optional<std::string> interruption = mode.interruption();
     const Status ended = interruption ? sink.value()->interrupt() : sink.value()->abort();
@@ -84,6 +161,12 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
 
 void print_session_summary(std::FILE* out, const SessionResult& result) {
   const games::SessionReport& r = result.report;
+  if (result.stopped) {
+    std::fprintf(out, "session %lld %s: stopped on request after %d committed trial(s)\n",
+                 static_cast<long long>(result.session_id), r.game.c_str(), r.trials);
+    std::fflush(out);
+    return;
+  }
   std::fprintf(out, "session %lld %s: %d trials, %d successes, gain %.2f dB (%s)\n",
                static_cast<long long>(result.session_id), r.game.c_str(), r.trials, r.successes,
                r.gain.gain_db, r.gain.policy.c_str());

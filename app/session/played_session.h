@@ -6,10 +6,16 @@
 // headset or the desktop window (app/play).
 //
 // Nothing is written before the mode is ready: a mode that cannot start (no OpenXR runtime,
-// no display) fails before the session exists. A session the mode stops early (the
-// runtime ended or lost it, the window was closed) keeps its committed trials and ends
-// 'interrupted'; one that fails otherwise ends 'aborted'.
+// no display) fails before the session exists (a planned session stays planned). A session
+// the mode stops early (the runtime ended or lost it, the window was closed) keeps its
+// committed trials and ends 'interrupted'; one a stop request ends (SessionOptions::stop)
+// drops the trial under way, keeps the committed ones and ends 'stopped'; one that fails
+// otherwise ends 'aborted'.
+// A session planned ahead (SessionOptions::session_id, the dashboard's) must be planned, of
+// this patient and this game; it is claimed (once: another process may not play it too)
+// and played with its trials and its gain, with JSON progress lines (progress_lines.h).
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -38,7 +44,9 @@ struct SessionOptions {
   std::uint64_t seed = 1;
   std::optional<std::int64_t> session_start_ms;  // default: now
   games::GameParameters parameters;
-  std::FILE* progress = stdout;  // "committed trial <n>" lines
+  std::FILE* progress = stdout;  // "committed trial <n>" lines, or JSON for a planned session
+  std::optional<std::int64_t> session_id;   // a planned session to claim and play
+  const std::atomic<bool>* stop = nullptr;  // once true, the session stops at the next frame
 };
 
 struct SessionResult {
@@ -46,6 +54,7 @@ struct SessionResult {
   games::SessionReport report;
   std::uint64_t dropped_frames = 0;
   std::optional<StoredCalibration> calibration;  // after a calibration session
+  bool stopped = false;  // a stop request ended it early (report: the committed trials)
 };
 
 class PlayMode {

@@ -56,3 +56,9 @@ elseif(TARGET egoreach_simxr)
     EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
   add_dependencies(test_play_modes egoreach_simxr)
 endif()
+
+# egoreach-play --session: refusals in every mode, progress lines, the stop (under Xvfb for
+# the --desktop refusals).
+egoreach_add_test(test_play_session SOURCES test_play_session.cpp
+  LIBRARIES egoreach::db LABEL app XVFB)
+add_dependencies(test_play_session egoreach-play)
