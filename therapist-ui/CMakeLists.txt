@@ -25,6 +25,8 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   progress/progress_page.cpp
   sessions/trial_table_model.cpp
   sessions/session_page.cpp
+  sessions/progress_event.cpp
+  sessions/session_monitor.cpp
   admin/audit_log_model.cpp
   admin/admin_page.cpp
   admin/restore_backup.cpp

@@ -151,6 +151,18 @@
         <source>Restoring the database…</source>
         <translation>Datenbank wird wiederhergestellt…</translation>
     </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>geplant</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgesagt</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -453,10 +465,6 @@
         <translation>%1: %2 ± %3 dB (%4 Antworten)</translation>
     </message>
     <message>
-        <source>&amp;Start a demonstration calibration (simulated patient)</source>
-        <translation>Demonstrations&amp;kalibrierung starten (simulierter Patient)</translation>
-    </message>
-    <message>
         <source>Output of the calibration game</source>
         <translation>Ausgabe des Kalibrierungsspiels</translation>
     </message>
@@ -507,6 +515,14 @@
     <message>
         <source>%1 fit</source>
         <translation>Anpassung: %1</translation>
+    </message>
+    <message>
+        <source>Where the calibration is played</source>
+        <translation>Wo die Kalibrierung gespielt wird</translation>
+    </message>
+    <message>
+        <source>&amp;Start the calibration</source>
+        <translation>Kalibrierung &amp;starten</translation>
     </message>
 </context>
 <context>
@@ -595,6 +611,10 @@
     <message>
         <source>no message</source>
         <translation>keine Meldung</translation>
+    </message>
+    <message>
+        <source>The session was stopped early; its committed trials are kept.</source>
+        <translation>Die Sitzung wurde vorzeitig beendet; ihre gespeicherten Durchgänge bleiben erhalten.</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1076,22 @@ Kalibriert am %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Kalibrierung…</translation>
     </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>Game of the session</source>
+        <translation>Spiel der Sitzung</translation>
+    </message>
+    <message>
+        <source>Where the session is played</source>
+        <translation>Wo die Sitzung gespielt wird</translation>
+    </message>
+    <message>
+        <source>&amp;Start the session</source>
+        <translation>Sitzung &amp;starten</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1168,6 +1204,85 @@ Kalibriert am %2</translation>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
         <translation>Fragebögen, klinische Skalen und der PDF-Bericht sind nicht Teil dieser Version. Mit egoreach-cli erfasste Antworten bleiben erhalten und erscheinen hier.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::SessionMonitor</name>
+    <message>
+        <source>Headset (the system&apos;s OpenXR runtime)</source>
+        <translation>Headset (die OpenXR-Laufzeit des Systems)</translation>
+    </message>
+    <message>
+        <source>Desktop window</source>
+        <translation>Desktop-Fenster</translation>
+    </message>
+    <message>
+        <source>Simulated patient (demonstration)</source>
+        <translation>Simulierter Patient (Demonstration)</translation>
+    </message>
+    <message>
+        <source>No session running.</source>
+        <translation>Keine laufende Sitzung.</translation>
+    </message>
+    <message>
+        <source>S&amp;top the session</source>
+        <translation>Sitzung &amp;beenden</translation>
+    </message>
+    <message>
+        <source>Trials of the running session</source>
+        <translation>Durchgänge der laufenden Sitzung</translation>
+    </message>
+    <message>
+        <source>The session could not be planned: %1</source>
+        <translation>Die Sitzung konnte nicht geplant werden: %1</translation>
+    </message>
+    <message>
+        <source>Session %1: %2</source>
+        <translation>Sitzung %1: %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1 (%2)</source>
+        <translation>Geltende Verstärkung: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>set by the procedure, trial by trial</source>
+        <translation>vom Verfahren festgelegt, Durchgang für Durchgang</translation>
+    </message>
+    <message>
+        <source>Starting the game…</source>
+        <translation>Das Spiel wird gestartet…</translation>
+    </message>
+    <message>
+        <source>Stopping: the trial under way is dropped, the committed ones kept…</source>
+        <translation>Beenden: Der laufende Durchgang wird verworfen, die gespeicherten bleiben erhalten…</translation>
+    </message>
+    <message>
+        <source>Running.</source>
+        <translation>Läuft.</translation>
+    </message>
+    <message>
+        <source>Current target: %1, trial %2</source>
+        <translation>Aktuelles Ziel: %1, Durchgang %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1</source>
+        <translation>Geltende Verstärkung: %1</translation>
+    </message>
+    <message>
+        <source>Trials done: %1 of %2; success: %3</source>
+        <translation>Durchgänge: %1 von %2; Erfolg: %3</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>noch keiner</translation>
+    </message>
+    <message>
+        <source>Session %1.</source>
+        <translation>Sitzung %1.</translation>
+    </message>
+    <message>
+        <source>Session %1. %2</source>
+        <translation>Sitzung %1. %2</translation>
     </message>
 </context>
 <context>

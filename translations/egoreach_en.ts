@@ -151,6 +151,18 @@
         <source>Restoring the database…</source>
         <translation>Restoring the database…</translation>
     </message>
+    <message>
+        <source>failed</source>
+        <translation>failed</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>planned</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelled</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -453,10 +465,6 @@
         <translation>%1: %2 ± %3 dB (%4 answers)</translation>
     </message>
     <message>
-        <source>&amp;Start a demonstration calibration (simulated patient)</source>
-        <translation>&amp;Start a demonstration calibration (simulated patient)</translation>
-    </message>
-    <message>
         <source>Output of the calibration game</source>
         <translation>Output of the calibration game</translation>
     </message>
@@ -507,6 +515,14 @@
     <message>
         <source>%1 fit</source>
         <translation>%1 fit</translation>
+    </message>
+    <message>
+        <source>Where the calibration is played</source>
+        <translation>Where the calibration is played</translation>
+    </message>
+    <message>
+        <source>&amp;Start the calibration</source>
+        <translation>&amp;Start the calibration</translation>
     </message>
 </context>
 <context>
@@ -595,6 +611,10 @@
     <message>
         <source>no message</source>
         <translation>no message</translation>
+    </message>
+    <message>
+        <source>The session was stopped early; its committed trials are kept.</source>
+        <translation>The session was stopped early; its committed trials are kept.</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1076,22 @@ Calibrated %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibration…</translation>
     </message>
+    <message>
+        <source>Session</source>
+        <translation>Session</translation>
+    </message>
+    <message>
+        <source>Game of the session</source>
+        <translation>Game of the session</translation>
+    </message>
+    <message>
+        <source>Where the session is played</source>
+        <translation>Where the session is played</translation>
+    </message>
+    <message>
+        <source>&amp;Start the session</source>
+        <translation>&amp;Start the session</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1168,6 +1204,85 @@ Calibrated %2</translation>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
         <translation>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::SessionMonitor</name>
+    <message>
+        <source>Headset (the system&apos;s OpenXR runtime)</source>
+        <translation>Headset (the system&apos;s OpenXR runtime)</translation>
+    </message>
+    <message>
+        <source>Desktop window</source>
+        <translation>Desktop window</translation>
+    </message>
+    <message>
+        <source>Simulated patient (demonstration)</source>
+        <translation>Simulated patient (demonstration)</translation>
+    </message>
+    <message>
+        <source>No session running.</source>
+        <translation>No session running.</translation>
+    </message>
+    <message>
+        <source>S&amp;top the session</source>
+        <translation>S&amp;top the session</translation>
+    </message>
+    <message>
+        <source>Trials of the running session</source>
+        <translation>Trials of the running session</translation>
+    </message>
+    <message>
+        <source>The session could not be planned: %1</source>
+        <translation>The session could not be planned: %1</translation>
+    </message>
+    <message>
+        <source>Session %1: %2</source>
+        <translation>Session %1: %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1 (%2)</source>
+        <translation>Gain in force: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>set by the procedure, trial by trial</source>
+        <translation>set by the procedure, trial by trial</translation>
+    </message>
+    <message>
+        <source>Starting the game…</source>
+        <translation>Starting the game…</translation>
+    </message>
+    <message>
+        <source>Stopping: the trial under way is dropped, the committed ones kept…</source>
+        <translation>Stopping: the trial under way is dropped, the committed ones kept…</translation>
+    </message>
+    <message>
+        <source>Running.</source>
+        <translation>Running.</translation>
+    </message>
+    <message>
+        <source>Current target: %1, trial %2</source>
+        <translation>Current target: %1, trial %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1</source>
+        <translation>Gain in force: %1</translation>
+    </message>
+    <message>
+        <source>Trials done: %1 of %2; success: %3</source>
+        <translation>Trials done: %1 of %2; success: %3</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>none yet</translation>
+    </message>
+    <message>
+        <source>Session %1.</source>
+        <translation>Session %1.</translation>
+    </message>
+    <message>
+        <source>Session %1. %2</source>
+        <translation>Session %1. %2</translation>
     </message>
 </context>
 <context>

@@ -151,6 +151,18 @@
         <source>Restoring the database…</source>
         <translation>Restauration de la base…</translation>
     </message>
+    <message>
+        <source>failed</source>
+        <translation>échouée</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>planifiée</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulée</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -453,10 +465,6 @@
         <translation>%1 : %2 ± %3 dB (%4 réponses)</translation>
     </message>
     <message>
-        <source>&amp;Start a demonstration calibration (simulated patient)</source>
-        <translation>&amp;Lancer une calibration de démonstration (patient simulé)</translation>
-    </message>
-    <message>
         <source>Output of the calibration game</source>
         <translation>Sortie du jeu de calibration</translation>
     </message>
@@ -507,6 +515,14 @@
     <message>
         <source>%1 fit</source>
         <translation>Ajustement : %1</translation>
+    </message>
+    <message>
+        <source>Where the calibration is played</source>
+        <translation>Où la calibration est jouée</translation>
+    </message>
+    <message>
+        <source>&amp;Start the calibration</source>
+        <translation>&amp;Démarrer la calibration</translation>
     </message>
 </context>
 <context>
@@ -595,6 +611,10 @@
     <message>
         <source>no message</source>
         <translation>aucun message</translation>
+    </message>
+    <message>
+        <source>The session was stopped early; its committed trials are kept.</source>
+        <translation>La séance a été arrêtée avant la fin ; ses essais enregistrés sont conservés.</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1076,22 @@ Calibré le %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibration…</translation>
     </message>
+    <message>
+        <source>Session</source>
+        <translation>Séance</translation>
+    </message>
+    <message>
+        <source>Game of the session</source>
+        <translation>Jeu de la séance</translation>
+    </message>
+    <message>
+        <source>Where the session is played</source>
+        <translation>Où la séance est jouée</translation>
+    </message>
+    <message>
+        <source>&amp;Start the session</source>
+        <translation>&amp;Démarrer la séance</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1168,6 +1204,85 @@ Calibré le %2</translation>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
         <translation>Les questionnaires, les échelles cliniques et le rapport PDF ne font pas partie de cette version. Les réponses enregistrées avec egoreach-cli sont conservées et apparaîtront ici.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::SessionMonitor</name>
+    <message>
+        <source>Headset (the system&apos;s OpenXR runtime)</source>
+        <translation>Casque (le runtime OpenXR du système)</translation>
+    </message>
+    <message>
+        <source>Desktop window</source>
+        <translation>Fenêtre de bureau</translation>
+    </message>
+    <message>
+        <source>Simulated patient (demonstration)</source>
+        <translation>Patient simulé (démonstration)</translation>
+    </message>
+    <message>
+        <source>No session running.</source>
+        <translation>Aucune séance en cours.</translation>
+    </message>
+    <message>
+        <source>S&amp;top the session</source>
+        <translation>&amp;Arrêter la séance</translation>
+    </message>
+    <message>
+        <source>Trials of the running session</source>
+        <translation>Essais de la séance en cours</translation>
+    </message>
+    <message>
+        <source>The session could not be planned: %1</source>
+        <translation>La séance n’a pas pu être planifiée : %1</translation>
+    </message>
+    <message>
+        <source>Session %1: %2</source>
+        <translation>Séance %1 : %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1 (%2)</source>
+        <translation>Gain appliqué : %1 (%2)</translation>
+    </message>
+    <message>
+        <source>set by the procedure, trial by trial</source>
+        <translation>fixé par la procédure, essai par essai</translation>
+    </message>
+    <message>
+        <source>Starting the game…</source>
+        <translation>Démarrage du jeu…</translation>
+    </message>
+    <message>
+        <source>Stopping: the trial under way is dropped, the committed ones kept…</source>
+        <translation>Arrêt : l’essai en cours est abandonné, les essais enregistrés sont conservés…</translation>
+    </message>
+    <message>
+        <source>Running.</source>
+        <translation>En cours.</translation>
+    </message>
+    <message>
+        <source>Current target: %1, trial %2</source>
+        <translation>Cible actuelle : %1, essai %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1</source>
+        <translation>Gain appliqué : %1</translation>
+    </message>
+    <message>
+        <source>Trials done: %1 of %2; success: %3</source>
+        <translation>Essais faits : %1 sur %2 ; réussite : %3</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>aucun pour l’instant</translation>
+    </message>
+    <message>
+        <source>Session %1.</source>
+        <translation>Séance %1.</translation>
+    </message>
+    <message>
+        <source>Session %1. %2</source>
+        <translation>Séance %1. %2</translation>
     </message>
 </context>
 <context>

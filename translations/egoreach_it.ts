@@ -151,6 +151,18 @@
         <source>Restoring the database…</source>
         <translation>Ripristino del database in corso…</translation>
     </message>
+    <message>
+        <source>failed</source>
+        <translation>non riuscita</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>pianificata</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annullata</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -453,10 +465,6 @@
         <translation>%1: %2 ± %3 dB (%4 risposte)</translation>
     </message>
     <message>
-        <source>&amp;Start a demonstration calibration (simulated patient)</source>
-        <translation>&amp;Avvia una calibrazione dimostrativa (paziente simulato)</translation>
-    </message>
-    <message>
         <source>Output of the calibration game</source>
         <translation>Output del gioco di calibrazione</translation>
     </message>
@@ -507,6 +515,14 @@
     <message>
         <source>%1 fit</source>
         <translation>Adattamento: %1</translation>
+    </message>
+    <message>
+        <source>Where the calibration is played</source>
+        <translation>Dove si svolge la calibrazione</translation>
+    </message>
+    <message>
+        <source>&amp;Start the calibration</source>
+        <translation>&amp;Avvia la calibrazione</translation>
     </message>
 </context>
 <context>
@@ -595,6 +611,10 @@
     <message>
         <source>no message</source>
         <translation>nessun messaggio</translation>
+    </message>
+    <message>
+        <source>The session was stopped early; its committed trials are kept.</source>
+        <translation>La sessione è stata interrotta prima della fine; le prove registrate sono conservate.</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1076,22 @@ Calibrato il %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibrazione…</translation>
     </message>
+    <message>
+        <source>Session</source>
+        <translation>Sessione</translation>
+    </message>
+    <message>
+        <source>Game of the session</source>
+        <translation>Gioco della sessione</translation>
+    </message>
+    <message>
+        <source>Where the session is played</source>
+        <translation>Dove si svolge la sessione</translation>
+    </message>
+    <message>
+        <source>&amp;Start the session</source>
+        <translation>&amp;Avvia la sessione</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1168,6 +1204,85 @@ Calibrato il %2</translation>
     <message>
         <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
         <translation>Questionari, scale cliniche e il rapporto PDF non fanno parte di questa versione. Le risposte registrate con egoreach-cli sono conservate e appariranno qui.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::SessionMonitor</name>
+    <message>
+        <source>Headset (the system&apos;s OpenXR runtime)</source>
+        <translation>Visore (il runtime OpenXR del sistema)</translation>
+    </message>
+    <message>
+        <source>Desktop window</source>
+        <translation>Finestra del desktop</translation>
+    </message>
+    <message>
+        <source>Simulated patient (demonstration)</source>
+        <translation>Paziente simulato (dimostrazione)</translation>
+    </message>
+    <message>
+        <source>No session running.</source>
+        <translation>Nessuna sessione in corso.</translation>
+    </message>
+    <message>
+        <source>S&amp;top the session</source>
+        <translation>&amp;Ferma la sessione</translation>
+    </message>
+    <message>
+        <source>Trials of the running session</source>
+        <translation>Prove della sessione in corso</translation>
+    </message>
+    <message>
+        <source>The session could not be planned: %1</source>
+        <translation>Non è stato possibile pianificare la sessione: %1</translation>
+    </message>
+    <message>
+        <source>Session %1: %2</source>
+        <translation>Sessione %1: %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1 (%2)</source>
+        <translation>Guadagno in vigore: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>set by the procedure, trial by trial</source>
+        <translation>stabilito dalla procedura, prova per prova</translation>
+    </message>
+    <message>
+        <source>Starting the game…</source>
+        <translation>Avvio del gioco…</translation>
+    </message>
+    <message>
+        <source>Stopping: the trial under way is dropped, the committed ones kept…</source>
+        <translation>Arresto: la prova in corso viene scartata, quelle registrate sono conservate…</translation>
+    </message>
+    <message>
+        <source>Running.</source>
+        <translation>In corso.</translation>
+    </message>
+    <message>
+        <source>Current target: %1, trial %2</source>
+        <translation>Bersaglio attuale: %1, prova %2</translation>
+    </message>
+    <message>
+        <source>Gain in force: %1</source>
+        <translation>Guadagno in vigore: %1</translation>
+    </message>
+    <message>
+        <source>Trials done: %1 of %2; success: %3</source>
+        <translation>Prove svolte: %1 su %2; successo: %3</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>ancora nessuno</translation>
+    </message>
+    <message>
+        <source>Session %1.</source>
+        <translation>Sessione %1.</translation>
+    </message>
+    <message>
+        <source>Session %1. %2</source>
+        <translation>Sessione %1. %2</translation>
     </message>
 </context>
 <context>

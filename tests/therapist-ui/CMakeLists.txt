@@ -8,13 +8,13 @@ target_compile_definitions(egoreach_ui_test_support PRIVATE
 egoreach_target_warnings(egoreach_ui_test_support)
 
 foreach(unit login patients calibration programs progress kiosk admin accessibility translations
-        workflow)
+        workflow sessions)
   egoreach_add_test(test_ui_${unit} SOURCES test_ui_${unit}.cpp
     LIBRARIES egoreach_ui_test_support XVFB LABEL ui)
 endforeach()
 target_compile_definitions(test_ui_translations PRIVATE
   EGOREACH_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 foreach(t test_ui_workflow test_ui_calibration test_ui_kiosk test_ui_accessibility
-        test_ui_programs)
+        test_ui_programs test_ui_sessions)
   add_dependencies(${t} egoreach-play)
 endforeach()

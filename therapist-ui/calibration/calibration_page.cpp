@@ -4,6 +4,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
@@ -15,10 +16,9 @@
 #include <QValueAxis>
 
 #include "common/display_text.h"
-#include "common/game_process.h"
 #include "common/labels.h"
 #include "egoreach/db/patients.h"
-#include "egoreach/db/sessions.h"
+#include "sessions/session_monitor.h"
 
 namespace egoreach::ui {
 
@@ -74,8 +74,13 @@ CalibrationPage::CalibrationPage(const DashboardContext& context, QWidget* paren
   title_ = page_title();
   layout->addWidget(title_);
   auto* bar = new QHBoxLayout;
-  start_ = new QPushButton(tr("&Start a demonstration calibration (simulated patient)"));
+  mode_choice_ = new QComboBox;
+  mode_choice_->setObjectName(QStringLiteral("calibration_mode"));
+  mode_choice_->setAccessibleName(tr("Where the calibration is played"));
+  add_mode_choices(mode_choice_);
+  start_ = new QPushButton(tr("&Start the calibration"));
   start_->setObjectName(QStringLiteral("start_calibration"));
+  bar->addWidget(mode_choice_);
   bar->addWidget(start_);
   bar->addStretch();
   layout->addLayout(bar);
@@ -86,6 +91,9 @@ CalibrationPage::CalibrationPage(const DashboardContext& context, QWidget* paren
   log_->setTabChangesFocus(true);
   log_->setMaximumBlockCount(2000);
   log_->setMaximumHeight(120);
+  monitor_ = new SessionMonitor(context_);
+  monitor_->setMaximumHeight(220);
+  layout->addWidget(monitor_);
   layout->addWidget(log_);
   result_ = new QLabel;
   result_->setObjectName(QStringLiteral("calibration_result"));
@@ -98,18 +106,13 @@ CalibrationPage::CalibrationPage(const DashboardContext& context, QWidget* paren
   chart_->setRenderHint(QPainter::Antialiasing);
   layout->addWidget(chart_, 1);
 
-  game_ = new GameProcess(context_.play_executable, this);
-  connect(start_, &QPushButton::clicked, this, [this] { start(); });
-  connect(game_, &GameProcess::output_line, this,
+  connect(start_, &QPushButton::clicked, this,
+          [this] { start(0, mode_choice_->currentData().toString()); });
+  connect(monitor_, &SessionMonitor::output_line, this,
           [this](const QString& line) { log_->appendPlainText(line); });
-  connect(game_, &GameProcess::ended, this, [this](bool ok, const QString& problem) {
+  connect(monitor_, &SessionMonitor::finished, this, [this](bool ok) {
     start_->setEnabled(true);
-    if (!ok) {
-      log_->appendPlainText(problem);
-      // The dead game's session: interrupted now, its committed answers kept.
-      if (auto marked = db::mark_interrupted_sessions(*context_.database); !marked)
-        log_->appendPlainText(qs(marked.error()));
-    }
+    log_->appendPlainText(monitor_->status_text());
     show_latest_run();
     emit finished(ok);
   });
@@ -127,22 +130,20 @@ void CalibrationPage::show_patient(std::int64_t patient_id) {
   show_latest_run();
 }
 
-bool CalibrationPage::start(int trials) {
+bool CalibrationPage::start(int trials, const QString& mode) {
   if (running() || patient_id_ == 0)
     return false;
   log_->clear();
+  if (!monitor_->start(patient_id_, QStringLiteral("calibration"), mode, trials)) {
+    log_->appendPlainText(monitor_->status_text());
+    return false;
+  }
   start_->setEnabled(false);
-  GameLaunch launch;
-  launch.game = QStringLiteral("calibration");
-  launch.database_path = qs(context_.database->location().sqlite_path);
-  launch.patient_id = patient_id_;
-  launch.trials = trials;
-  game_->start(launch);
   return true;
 }
 
 bool CalibrationPage::running() const {
-  return game_->running();
+  return monitor_->running();
 }
 
 QString CalibrationPage::log_text() const {

@@ -1,8 +1,9 @@
 #pragma once
-// Calibration: starts the calibration game in its own process (headless, played by a
-// simulated patient, for a demonstration; the headset and desktop modes come with the
-// game's VR build), follows its output live, then shows each sign's JND with its
-// uncertainty and the psychometric curve fitted over the patient's answers.
+// Calibration: plans a calibration session and starts the calibration game in its own
+// process in the chosen mode (the headset, the desktop window, or a simulated patient for a
+// demonstration), follows it live (sessions/session_monitor.h, with the game's output),
+// then shows each sign's JND with its uncertainty and the psychometric curve fitted over
+// the patient's answers.
 
 #include <cstdint>
 #include <vector>
@@ -14,13 +15,14 @@
 #include "egoreach/db/staircase_runs.h"
 
 class QChartView;
+class QComboBox;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
 
 namespace egoreach::ui {
 
-class GameProcess;
+class SessionMonitor;
 
 // One sign's answers of a staircase run (levels as |gamma| in dB) and their fit.
 struct SignFit {
@@ -39,8 +41,10 @@ class CalibrationPage : public QWidget {
   ~CalibrationPage() override;
 
   void show_patient(std::int64_t patient_id);
-  // Starts the calibration game for the patient; false when one is already running.
-  bool start(int trials = 0);
+  // Starts the calibration game for the patient in `mode` (kModeHeadless: a simulated
+  // patient); false when one is already running or it cannot be planned.
+  bool start(int trials = 0, const QString& mode = QStringLiteral("--headless"));
+  SessionMonitor* monitor() const { return monitor_; }
   bool running() const;
   QString log_text() const;
   QString result_text() const;
@@ -56,10 +60,11 @@ class CalibrationPage : public QWidget {
   std::int64_t patient_id_ = 0;
   QLabel* title_ = nullptr;
   QPushButton* start_ = nullptr;
+  QComboBox* mode_choice_ = nullptr;
+  SessionMonitor* monitor_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QLabel* result_ = nullptr;
   QChartView* chart_ = nullptr;
-  GameProcess* game_ = nullptr;
 };
 
 }  // namespace egoreach::ui

@@ -83,7 +83,13 @@ QString status_text(const std::string& code) {
   if (code == "completed")
     return tr("completed");
   if (code == "aborted")
+    return tr("failed");
+  if (code == "stopped")
     return tr("stopped");
+  if (code == "planned")
+    return tr("planned");
+  if (code == "cancelled")
+    return tr("cancelled");
   return tr("interrupted");
 }
 

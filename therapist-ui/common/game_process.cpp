@@ -1,5 +1,7 @@
 #include "common/game_process.h"
 
+#include <QTimer>
+
 namespace egoreach::ui {
 
 GameProcess::GameProcess(QString executable, QObject* parent)
@@ -28,9 +30,12 @@ void GameProcess::start(const GameLaunch& launch) {
                         QStringLiteral("--patient"),
                         QString::number(launch.patient_id),
                         launch.mode};
-  if (launch.trials > 0)
+  if (launch.session_id > 0)
+    arguments << QStringLiteral("--session") << QString::number(launch.session_id);
+  else if (launch.trials > 0)
     arguments << QStringLiteral("--trials") << QString::number(launch.trials);
   pending_.clear();
+  ++run_;
   process_.start(executable_, arguments);
 }
 
@@ -42,8 +47,12 @@ void GameProcess::stop(int timeout_ms) {
   if (!running())
     return;
   process_.terminate();
-  if (!process_.waitForFinished(timeout_ms))
-    process_.kill();
+  // The dashboard never waits on the game: a game still running after the delay is killed
+  // (its session is then marked interrupted, as after a crash).
+  QTimer::singleShot(timeout_ms, this, [this, run = run_] {
+    if (run == run_ && running())
+      process_.kill();
+  });
 }
 
 qint64 GameProcess::process_id() const {
@@ -77,6 +86,10 @@ void GameProcess::on_finished(int exit_code, QProcess::ExitStatus status) {
   read_output();
   if (status == QProcess::NormalExit && exit_code == 0) {
     emit ended(true, QString());
+    return;
+  }
+  if (status == QProcess::NormalExit && exit_code == kGameStoppedExitCode) {
+    emit ended(true, tr("The session was stopped early; its committed trials are kept."));
     return;
   }
   const QString error = QString::fromUtf8(process_.readAllStandardError()).trimmed();

@@ -8,6 +8,7 @@
 #include "common/game_process.h"
 #include "common/labels.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/program_gain.h"
 #include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 
@@ -68,12 +69,25 @@ bool KioskPage::start(const QString& game) {
     return false;
   for (QPushButton* b : buttons_)
     b->setEnabled(false);
+  // The session is planned as the kiosk account's, then played by the game (--session).
+  const std::int64_t patient = context_.principal.patient_id.value_or(0);
+  auto request = db::next_session_request(*context_.database, context_.principal, patient,
+                                          game.toStdString(), false, trials_);
+  auto planned =
+      request ? db::SessionRepository(*context_.database).plan(context_.principal, request.value())
+              : Result<std::int64_t>(Error{request.error()});
+  if (!planned) {
+    status_->setText(qs(planned.error()));
+    for (QPushButton* b : buttons_)
+      b->setEnabled(true);
+    return false;
+  }
   status_->setText(tr("The session is running…"));
   GameLaunch launch;
   launch.game = game;
   launch.database_path = qs(context_.database->location().sqlite_path);
-  launch.patient_id = context_.principal.patient_id.value_or(0);
-  launch.trials = trials_;
+  launch.patient_id = patient;
+  launch.session_id = planned.value();
   game_->start(launch);
   return true;
 }

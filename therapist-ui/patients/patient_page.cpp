@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <QComboBox>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,6 +21,7 @@
 #include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "sessions/session_monitor.h"
 
 namespace egoreach::ui {
 
@@ -138,6 +140,33 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   problem_ = wrapping_label();
   layout->addWidget(problem_);
 
+  auto* session_box = new QGroupBox(tr("Session"));
+  auto* session_layout = new QVBoxLayout(session_box);
+  auto* launch = new QHBoxLayout;
+  game_choice_ = new QComboBox;
+  game_choice_->setObjectName(QStringLiteral("session_game"));
+  game_choice_->setAccessibleName(tr("Game of the session"));
+  mode_choice_ = new QComboBox;
+  mode_choice_->setObjectName(QStringLiteral("session_mode"));
+  mode_choice_->setAccessibleName(tr("Where the session is played"));
+  add_mode_choices(mode_choice_);
+  start_ = new QPushButton(tr("&Start the session"));
+  start_->setObjectName(QStringLiteral("start_session"));
+  launch->addWidget(game_choice_, 1);
+  launch->addWidget(mode_choice_, 1);
+  launch->addWidget(start_);
+  session_layout->addLayout(launch);
+  monitor_ = new SessionMonitor(context_);
+  session_layout->addWidget(monitor_, 1);
+  layout->addWidget(session_box, 1);
+  connect(start_, &QPushButton::clicked, this, [this] {
+    (void)start_session(game_choice_->currentText(), mode_choice_->currentData().toString());
+  });
+  connect(monitor_, &SessionMonitor::finished, this, [this] {
+    start_->setEnabled(game_choice_->count() > 0);
+    show_patient(patient_id_);  // the session in the list, the next session's gain
+  });
+
   connect(edit, &QPushButton::clicked, this, [this] { emit edit_requested(patient_id_); });
   connect(calibration, &QPushButton::clicked, this,
           [this] { emit calibration_requested(patient_id_); });
@@ -146,6 +175,13 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());
   });
+}
+
+bool PatientPage::start_session(const QString& game, const QString& mode) {
+  if (patient_id_ == 0 || game.isEmpty() || !monitor_->start(patient_id_, game, mode))
+    return false;
+  start_->setEnabled(false);
+  return true;
 }
 
 QString PatientPage::next_gain_text() const {
@@ -180,11 +216,13 @@ void PatientPage::show_patient(std::int64_t patient_id) {
 
   auto program = db::ProgramRepository(database).active_for_patient(who, patient_id);
   std::optional<db::ProgramData> active;
+  game_choice_->clear();
   if (program && program.value()) {
     active = program.value()->data;
     QStringList games;
     for (const std::string& g : active->games)
       games << qs(g);
+    game_choice_->addItems(games);
     program_->setText(tr("%1\nGames: %2\n%3 sessions a week, %4 trials each\nPolicy: %5\n"
                          "Safety limits: %6 to %7")
                           .arg(qs(active->name), games.join(QStringLiteral(", ")))
@@ -195,6 +233,7 @@ void PatientPage::show_patient(std::int64_t patient_id) {
   } else {
     program_->setText(tr("No program prescribed."));
   }
+  start_->setEnabled(game_choice_->count() > 0 && !monitor_->running());
 
   auto calibration = db::CalibrationRepository(database).latest(who, patient_id);
   if (calibration && calibration.value() && calibration.value()->data.jnd_db) {

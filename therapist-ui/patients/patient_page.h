@@ -1,7 +1,8 @@
 #pragma once
 // A patient's overview: who they are, the active program, the current detection
-// threshold (JND) of each sign, the next session's gain with the policy's reasons, and the
-// last sessions (one activation opens a session's page).
+// threshold (JND) of each sign, the next session's gain with the policy's reasons, the
+// last sessions (one activation opens a session's page), and the start of a session of the
+// active program's games in the chosen mode, followed live (sessions/session_monitor.h).
 
 #include <cstdint>
 
@@ -9,11 +10,15 @@
 
 #include "common/dashboard_context.h"
 
+class QComboBox;
 class QLabel;
+class QPushButton;
 class QStandardItemModel;
 class QTableView;
 
 namespace egoreach::ui {
+
+class SessionMonitor;
 
 class PatientPage : public QWidget {
   Q_OBJECT
@@ -25,6 +30,10 @@ class PatientPage : public QWidget {
   std::int64_t patient_id() const { return patient_id_; }
   QString next_gain_text() const;
   QString jnd_text() const;
+  // Starts a session of `game` (one of the active program's) in `mode` (kModeXr, ...);
+  // false when it cannot start (the monitor says why).
+  bool start_session(const QString& game, const QString& mode);
+  SessionMonitor* monitor() const { return monitor_; }
 
  signals:
   void edit_requested(std::int64_t patient_id);
@@ -45,6 +54,10 @@ class PatientPage : public QWidget {
   QLabel* problem_ = nullptr;
   QStandardItemModel* sessions_ = nullptr;
   QTableView* sessions_view_ = nullptr;
+  QComboBox* game_choice_ = nullptr;
+  QComboBox* mode_choice_ = nullptr;
+  QPushButton* start_ = nullptr;
+  SessionMonitor* monitor_ = nullptr;
 };
 
 }  // namespace egoreach::ui

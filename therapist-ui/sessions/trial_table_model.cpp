@@ -10,6 +10,13 @@ void TrialTableModel::set_trials(std::vector<db::Trial> trials) {
   endResetModel();
 }
 
+void TrialTableModel::append(db::Trial trial) {
+  const int row = static_cast<int>(trials_.size());
+  beginInsertRows({}, row, row);
+  trials_.push_back(std::move(trial));
+  endInsertRows();
+}
+
 int TrialTableModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() ? 0 : static_cast<int>(trials_.size());
 }

@@ -29,6 +29,7 @@ class TrialTableModel : public QAbstractTableModel {
   using QAbstractTableModel::QAbstractTableModel;
 
   void set_trials(std::vector<db::Trial> trials);
+  void append(db::Trial trial);
   const std::vector<db::Trial>& trials() const { return trials_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;
