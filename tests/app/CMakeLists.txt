@@ -62,3 +62,11 @@ endif()
 egoreach_add_test(test_play_session SOURCES test_play_session.cpp
   LIBRARIES egoreach::db LABEL app XVFB)
 add_dependencies(test_play_session egoreach-play)
+if(EGOREACH_XR_TEST_RUNTIME)
+  target_compile_definitions(test_play_session PRIVATE
+    EGOREACH_XR_RUNTIME_MANIFEST="${EGOREACH_XR_TEST_RUNTIME}")
+elseif(TARGET egoreach_simxr)
+  target_compile_definitions(test_play_session PRIVATE
+    EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
+  add_dependencies(test_play_session egoreach_simxr)
+endif()

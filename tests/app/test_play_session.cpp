@@ -3,8 +3,8 @@
 // is unknown, of another patient or game, or not planned (played, running, cancelled);
 // otherwise it is claimed and played with its trials and gain, its JSON progress lines
 // (targets shown, trials committed, the end) match the committed trials one for one; and
-// SIGTERM or SIGINT mid-session stops it: the committed trials kept, the session 'stopped',
-// exit status 3.
+// SIGTERM or SIGINT mid-session stops it, headless and in the headset (the simulated
+// runtime): the committed trials kept, the session 'stopped', exit status 3.
 #include <QtTest>
 
 #include <csignal>
@@ -79,6 +79,7 @@ class TestPlaySession : public QObject {
   void plays_the_planned_session_with_progress_lines();
   void a_stop_request_ends_the_session_stopped_data();
   void a_stop_request_ends_the_session_stopped();
+  void the_headset_plays_a_planned_session_and_stops_on_request();
 
  private:
   std::int64_t plan(const std::string& game, int trials, double gain_db,
@@ -89,6 +90,10 @@ class TestPlaySession : public QObject {
   db::Session session(std::int64_t id) const;
   std::vector<db::Trial> trials(std::int64_t session) const;
   std::size_t session_count() const;
+  // Plays a planned session of 1000 trials in `mode`, sends `signal` after `before_stop`
+  // commits, and checks the stop: exit status 3, the session 'stopped', its trials kept.
+  void stop_mid_session(const QString& mode, const QProcessEnvironment& env, int signal,
+                        int before_stop);
   std::string db_path() const {
     return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
   }
@@ -335,27 +340,49 @@ void TestPlaySession::a_stop_request_ends_the_session_stopped_data() {
 
 void TestPlaySession::a_stop_request_ends_the_session_stopped() {
   QFETCH(int, signal);
+  stop_mid_session(QStringLiteral("--headless"), QProcessEnvironment::systemEnvironment(), signal,
+                   3);
+}
+
+void TestPlaySession::the_headset_plays_a_planned_session_and_stops_on_request() {
+#ifndef EGOREACH_XR_RUNTIME_MANIFEST
+  QSKIP(
+      "no OpenXR runtime to play on: the simulated runtime (games/simxr) is not part of this "
+      "build and EGOREACH_XR_TEST_RUNTIME is not set");
+#else
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("XR_RUNTIME_JSON"), QStringLiteral(EGOREACH_XR_RUNTIME_MANIFEST));
+  env.insert(QStringLiteral("EGOREACH_SIMXR_EYE_SIZE"), QStringLiteral("240x264"));
+  stop_mid_session(QStringLiteral("--xr"), env, SIGTERM, 2);
+#endif
+}
+
+void TestPlaySession::stop_mid_session(const QString& mode, const QProcessEnvironment& env,
+                                       int signal, int before_stop) {
   const std::int64_t id = plan("reaching", 1000, 1.0);
   QVERIFY(id > 0);
   QProcess p;
+  p.setProcessEnvironment(env);
   p.start(QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play"),
-          args(QStringLiteral("reaching"), id, QStringLiteral("--headless")));
+          args(QStringLiteral("reaching"), id, mode));
   QVERIFY(p.waitForStarted(30000));
   QString out;
-  // Generous: the machine may be loaded. Three commits seen, then the stop.
+  // Generous: the machine may be loaded. A few commits seen, then the stop.
+  const QString trial_event = QStringLiteral("\"event\": \"trial\"");
   QElapsedTimer waited;
   waited.start();
-  while (out.count(QStringLiteral("\"event\": \"trial\"")) < 3 && waited.elapsed() < 120000 &&
+  while (out.count(trial_event) < before_stop && waited.elapsed() < 180000 &&
          p.state() == QProcess::Running) {
     p.waitForReadyRead(1000);
     out += QString::fromUtf8(p.readAllStandardOutput());
   }
-  QVERIFY2(out.count(QStringLiteral("\"event\": \"trial\"")) >= 3, qPrintable(out.right(2000)));
+  QVERIFY2(out.count(trial_event) >= before_stop,
+           qPrintable(out.right(2000) + p.readAllStandardError().right(2000)));
   QVERIFY(p.state() == QProcess::Running);
   ::kill(static_cast<pid_t>(p.processId()), signal);
   Run r = finished(p, 60000);
   r.out = out + r.out;
-  QVERIFY2(r.code == 3, qPrintable(QString::number(r.code) + ": " + r.err));
+  QVERIFY2(r.code == 3, qPrintable(QString::number(r.code) + ": " + r.err.right(3000)));
   const std::vector<QJsonObject> lines = progress_lines(r.out);
   const std::vector<QJsonObject> committed = events(lines, "trial");
   QCOMPARE(lines.back().value("event").toString(), QStringLiteral("end"));
@@ -370,7 +397,7 @@ void TestPlaySession::a_stop_request_ends_the_session_stopped() {
   QVERIFY(s.ended_at_ms.has_value());
   const std::vector<db::Trial> kept = trials(id);
   QCOMPARE(kept.size(), committed.size());
-  QVERIFY(kept.size() >= 3 && kept.size() < 1000);
+  QVERIFY(static_cast<int>(kept.size()) >= before_stop && kept.size() < 1000);
   for (std::size_t i = 0; i < kept.size(); ++i)
     QCOMPARE(kept[i].record.trial_index, static_cast<int>(i));  // none lost, none half-written
   // The lease was released: nothing is left for the recovery at the next open.

@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include <csignal>
+#include <memory>
 
 #include <QPushButton>
 
@@ -28,7 +29,7 @@ using egoreach::ui::testing::TestClinic;
 
 namespace {
 
-void prescribe(const TestClinic& clinic, int trials) {
+bool prescribe(const TestClinic& clinic, int trials) {
   db::ProgramData program;
   program.patient_id = clinic.patient_id;
   program.name = "monitored";
@@ -38,7 +39,17 @@ void prescribe(const TestClinic& clinic, int trials) {
   program.gain_db = 1.0;
   program.min_gain_db = -1.0;
   program.max_gain_db = 2.0;
-  QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+  return db::ProgramRepository(clinic.database()).create(clinic.therapist, program).ok();
+}
+
+// The therapist's window on the patient's page, with a program of `trials` reaching trials.
+std::unique_ptr<MainWindow> patient_window(const TestClinic& clinic, int trials) {
+  if (!prescribe(clinic, trials))
+    return nullptr;
+  auto window = std::make_unique<MainWindow>(clinic.context(clinic.therapist), TestClinic::cost());
+  window->show();
+  window->open_patient(clinic.patient_id);
+  return window;
 }
 
 std::vector<db::Trial> stored_trials(const TestClinic& clinic, std::int64_t session) {
@@ -67,11 +78,9 @@ class TestUiSessions : public QObject {
  private slots:
   void a_session_started_from_the_patient_page_is_followed_to_its_end() {
     TestClinic clinic;
-    prescribe(clinic, 5);
-    MainWindow window(clinic.context(clinic.therapist), TestClinic::cost());
-    window.show();
-    window.open_patient(clinic.patient_id);
-    PatientPage* page = window.patient_page();
+    const auto window = patient_window(clinic, 5);
+    QVERIFY(window);
+    PatientPage* page = window->patient_page();
     SessionMonitor* monitor = page->monitor();
     QSignalSpy finished(monitor, &SessionMonitor::finished);
     QSignalSpy shown(monitor, &SessionMonitor::trial_shown);
@@ -115,13 +124,11 @@ class TestUiSessions : public QObject {
 
   void the_stop_button_ends_the_game_cleanly_mid_session() {
     TestClinic clinic;
-    prescribe(clinic, 1000);
-    MainWindow window(clinic.context(clinic.therapist), TestClinic::cost());
-    window.show();
-    window.open_patient(clinic.patient_id);
-    SessionMonitor* monitor = window.patient_page()->monitor();
+    const auto window = patient_window(clinic, 1000);
+    QVERIFY(window);
+    SessionMonitor* monitor = window->patient_page()->monitor();
     QSignalSpy finished(monitor, &SessionMonitor::finished);
-    QVERIFY(window.patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
+    QVERIFY(window->patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
     const std::int64_t session = monitor->session_id();
     // Each committed trial is listed within a bounded wait of a few seconds (generous: the
     // machine may be loaded), for several trials in a row.
@@ -150,18 +157,16 @@ class TestUiSessions : public QObject {
       QCOMPARE(kept[i].record.trial_index, static_cast<int>(i));
     QVERIFY(!monitor->running());
     // The session is in the patient's list, stopped.
-    QVERIFY(window.patient_page()->isVisible());
+    QVERIFY(testing::visible_texts(window->patient_page()).contains(status_text("stopped")));
   }
 
   void a_killed_game_is_reported_in_the_monitor_and_the_dashboard_stays_up() {
     TestClinic clinic;
-    prescribe(clinic, 1000);
-    MainWindow window(clinic.context(clinic.therapist), TestClinic::cost());
-    window.show();
-    window.open_patient(clinic.patient_id);
-    SessionMonitor* monitor = window.patient_page()->monitor();
+    const auto window = patient_window(clinic, 1000);
+    QVERIFY(window);
+    SessionMonitor* monitor = window->patient_page()->monitor();
     QSignalSpy finished(monitor, &SessionMonitor::finished);
-    QVERIFY(window.patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
+    QVERIFY(window->patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
     const std::int64_t session = monitor->session_id();
     QTRY_VERIFY_WITH_TIMEOUT(monitor->trials()->rowCount() >= 2, 60'000);
     QVERIFY(monitor->game_process_id() > 0);
@@ -179,8 +184,8 @@ class TestUiSessions : public QObject {
     QVERIFY(kept.size() >= 2);
     QCOMPARE(monitor->trials()->rowCount(), static_cast<int>(kept.size()));
     // The dashboard is still up and can start the next session.
-    QVERIFY(window.isVisible());
-    QVERIFY(window.patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
+    QVERIFY(window->isVisible());
+    QVERIFY(window->patient_page()->start_session(QStringLiteral("reaching"), kModeHeadless));
     monitor->stop();
     QVERIFY(finished.wait(60'000));
   }
