@@ -107,6 +107,18 @@ double linear_to_srgb(double c) {
   return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 
+// Why the reach to the trial's target (the first after the start point) has no metrics of
+// the real hand, from the trial's stored details.
+QString reach_error(const std::string& details_json) {
+  const QJsonArray reaches = QJsonDocument::fromJson(QByteArray::fromStdString(details_json))
+                                 .object()[QStringLiteral("reaches")]
+                                 .toArray();
+  for (const QJsonValue& reach : reaches)
+    if (reach[QStringLiteral("target")].toInt() == 1)
+      return reach[QStringLiteral("real_error")].toString();
+  return QStringLiteral("no reach to the target in the details");
+}
+
 }  // namespace
 
 // The tests that play need a runtime (QSKIP must be in the test function itself).
@@ -327,10 +339,17 @@ void TestPlayModes::every_game_plays_on_the_simulated_runtime() {
     answered += t.record.detected.has_value() ? 1 : 0;
     if (t.record.success) {
       ++successes;
-      QVERIFY(t.record.movement_time_s && *t.record.movement_time_s > 0.0);
-      QVERIFY(t.record.peak_speed_m_s && *t.record.peak_speed_m_s > 0.0);
-      QVERIFY(t.record.path_length_ratio && *t.record.path_length_ratio >= 1.0);
-      QVERIFY(t.record.sparc && *t.record.sparc < 0.0);
+      // A machine that stalls the frame loop leaves a tracking gap in the reach, and a reach
+      // with a gap has no metrics by the dropout rule; any other reason is a defect.
+      if (!t.record.movement_time_s) {
+        const QString why = reach_error(*t.record.details_json);
+        QVERIFY2(why.startsWith(QStringLiteral("tracking gap")), qPrintable(why));
+      } else {
+        QVERIFY(*t.record.movement_time_s > 0.0);
+        QVERIFY(t.record.peak_speed_m_s && *t.record.peak_speed_m_s > 0.0);
+        QVERIFY(t.record.path_length_ratio && *t.record.path_length_ratio >= 1.0);
+        QVERIFY(t.record.sparc && *t.record.sparc < 0.0);
+      }
     }
     auto motion =
         db::TrialRepository(database.value()).motion(db::Principal::local_operator(), t.id);
