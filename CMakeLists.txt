@@ -30,6 +30,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test Sql)
 
 add_subdirectory(core)
+add_subdirectory(instruments)
 add_subdirectory(db)
 add_subdirectory(games)
 add_subdirectory(therapist-ui)

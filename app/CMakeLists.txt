@@ -34,6 +34,8 @@ add_library(egoreach_cli_commands STATIC
   cli/commands/metrics_command.cpp
   cli/commands/calibration_study_command.cpp
   cli/commands/simulate_session_command.cpp
+  cli/commands/instruments_command.cpp
+  cli/commands/score_command.cpp
 )
 add_library(egoreach::cli_commands ALIAS egoreach_cli_commands)
 target_include_directories(egoreach_cli_commands

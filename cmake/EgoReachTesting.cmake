@@ -22,7 +22,11 @@ function(egoreach_add_test name)
     add_test(NAME ${name} COMMAND ${name})
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}")
+  # The built-in instrument definitions the build copied (instruments/CMakeLists.txt):
+  # test executables live in tests/bin, not next to share/.
+  set(env "EGOREACH_INSTRUMENTS_DIR=${PROJECT_BINARY_DIR}/share/egoreach/instruments")
   if(NOT ARG_XVFB)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    list(APPEND env "QT_QPA_PLATFORM=offscreen")
   endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
 endfunction()

@@ -26,6 +26,6 @@ function(egoreach_vectorised_sources)
 endfunction()
 
 foreach(area io skeleton motion body egocentric distortion ik filter pipeline retarget calibration
-    task metrics simulation tracking)
+    task metrics simulation tracking instruments)
   add_subdirectory(src/${area})
 endforeach()

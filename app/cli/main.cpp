@@ -35,6 +35,9 @@ const std::map<std::string, std::pair<Command, const char*>>& command_table() {
        {run_calibration_study_command, "compare JND estimators on simulated patients"}},
       {"simulate-session",
        {run_simulate_session_command, "play a whole session headlessly with a simulated patient"}},
+      {"instruments",
+       {run_instruments_command, "list the questionnaires and clinical scales, import a wording"}},
+      {"score", {run_score_command, "score one instrument's answers as JSON"}},
   };
   return table;
 }

@@ -43,10 +43,13 @@ Result<std::int64_t> AssessmentRepository::create(const Principal& who, const As
   auto id = detail::insert_returning_id(
       db_,
       "INSERT INTO clinical_assessments (patient_id, instrument, side, score, items, "
-      "assessed_at_ms) VALUES (?, ?, ?, ?, ?, ?)",
+      "assessed_at_ms, instrument_version) VALUES (?, ?, ?, ?, ?, ?, ?)",
       {QVariant(static_cast<qlonglong>(d.patient_id)), detail::qs(d.instrument), detail::qs(d.side),
        QVariant(d.score), detail::qs(d.items),
-       QVariant(static_cast<qlonglong>(at_ms ? *at_ms : detail::now_ms()))},
+       QVariant(static_cast<qlonglong>(at_ms ? *at_ms : detail::now_ms())),
+       detail::opt(d.instrument_version.empty()
+                       ? std::nullopt
+                       : std::optional<std::string>(d.instrument_version))},
       where);
   if (!id)
     return make_error(id.error());
@@ -65,11 +68,11 @@ Result<std::vector<Assessment>> AssessmentRepository::list_for_patient(
     const Principal& who, std::int64_t patient_id) const {
   if (Status s = require_staff(who, "read clinical assessments"); !s)
     return make_error(s.error());
-  auto q = detail::run(db_,
-                       "SELECT id, instrument, side, score, items, assessed_at_ms FROM "
-                       "clinical_assessments WHERE patient_id = ? ORDER BY assessed_at_ms, id",
-                       {QVariant(static_cast<qlonglong>(patient_id))},
-                       "table clinical_assessments: list");
+  auto q = detail::run(
+      db_,
+      "SELECT id, instrument, side, score, items, assessed_at_ms, instrument_version FROM "
+      "clinical_assessments WHERE patient_id = ? ORDER BY assessed_at_ms, id",
+      {QVariant(static_cast<qlonglong>(patient_id))}, "table clinical_assessments: list");
   if (!q)
     return make_error(q.error());
   std::vector<Assessment> out;
@@ -83,6 +86,7 @@ Result<std::vector<Assessment>> AssessmentRepository::list_for_patient(
     a.data.score = r.value(3).toDouble();
     a.data.items = detail::str(r.value(4).toString());
     a.assessed_at_ms = r.value(5).toLongLong();
+    a.data.instrument_version = detail::str(r.value(6).toString());
     out.push_back(std::move(a));
   }
   if (Status read = detail::rows_read(db_, q.value(), "table clinical_assessments: list"); !read)

@@ -149,8 +149,8 @@ Result<DemoSummary> create_demo_clinic(const Database& db, const DemoOptions& o)
     if (!program)
       return make_error(program.error());
 
-    AssessmentData fm{pid.value(), "fugl_meyer_ue", pd.affected_side,
-                      std::round(30 + 20 * unit(rng)), ""};
+    AssessmentData fm{
+        pid.value(), "fugl_meyer_ue", pd.affected_side, std::round(30 + 20 * unit(rng)), "", "1.0"};
     if (auto r = AssessmentRepository(db).create(t, fm, start); !r)
       return make_error(r.error());
 

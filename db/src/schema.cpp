@@ -243,6 +243,23 @@ const std::vector<Migration>& migrations() {
        false,
        nullptr,
        &add_row_checksums},
+      // Instrument definitions a clinic imports (texts and translations of a built-in
+      // instrument, egoreach/db/instrument_definitions.h), and the instrument version a
+      // clinical assessment was scored with (NULL for older rows).
+      {8,
+       {
+           R"(CREATE TABLE instrument_definitions (
+  id {PK},
+  instrument {TEXT} NOT NULL,
+  instrument_version {TEXT} NOT NULL,
+  definition {TEXT} NOT NULL,
+  source {TEXT} NOT NULL,
+  imported_at_ms {INT} NOT NULL
+){STRICT})",
+           "CREATE INDEX instrument_definitions_by_instrument ON "
+           "instrument_definitions(instrument, instrument_version)",
+           "ALTER TABLE clinical_assessments ADD COLUMN instrument_version {TEXT}",
+       }},
   };
   return list;
 }

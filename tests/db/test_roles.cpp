@@ -160,7 +160,7 @@ void TestRoles::kiosk_answers_its_own_questionnaires_only() {
 }
 
 void TestRoles::kiosk_cannot_reach_clinical_records_or_audit() {
-  AssessmentData a{mine_, "arat", "left", 20, ""};
+  AssessmentData a{mine_, "arat", "left", 20, "", "1.0"};
   REQUIRE_DENIED(AssessmentRepository(*db_).create(kiosk(mine_), a));
   REQUIRE_DENIED(AssessmentRepository(*db_).list_for_patient(kiosk(mine_), mine_));
   REQUIRE_DENIED(AuditLog(*db_).list(kiosk(mine_)));
@@ -173,7 +173,8 @@ void TestRoles::staff_reach_every_patient() {
   QVERIFY(list.ok());
   QCOMPARE(list.value().size(), std::size_t{2});
   QVERIFY(patients.get(therapist(), other_).ok());
-  QVERIFY(AssessmentRepository(*db_).create(therapist(), {other_, "arat", "left", 20, ""}).ok());
+  QVERIFY(
+      AssessmentRepository(*db_).create(therapist(), {other_, "arat", "left", 20, "", "1.0"}).ok());
   QVERIFY(AuditLog(*db_).list(Principal::local_operator()).ok());
 }
 

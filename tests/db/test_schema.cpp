@@ -68,7 +68,7 @@ void TestSchema::new_file_gets_latest_version_and_owner_only_permissions() {
   auto db = Database::open(DatabaseLocation::sqlite(path));
   QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
   QCOMPARE(db.value().schema_version().value(), latest_schema_version());
-  QCOMPARE(latest_schema_version(), 7);
+  QCOMPARE(latest_schema_version(), 8);
   struct stat st {};
   QCOMPARE(::stat(path.c_str(), &st), 0);
   QCOMPARE(static_cast<int>(st.st_mode & 0777), 0600);
@@ -119,7 +119,7 @@ void TestSchema::tables_are_strict_and_foreign_keys_enforced() {
     QVERIFY2(q.value(1).toString().trimmed().endsWith(QStringLiteral("STRICT")),
              qPrintable(q.value(0).toString()));
   }
-  QCOMPARE(tables, 13);
+  QCOMPARE(tables, 14);
   // Foreign keys: a session of a patient that does not exist is refused.
   QVERIFY(
       !q.exec(QStringLiteral("INSERT INTO sessions (patient_id, game, started_by, "

@@ -20,5 +20,7 @@ int run_staircase_command(const std::vector<std::string>& args);
 int run_metrics_command(const std::vector<std::string>& args);
 int run_calibration_study_command(const std::vector<std::string>& args);
 int run_simulate_session_command(const std::vector<std::string>& args);
+int run_instruments_command(const std::vector<std::string>& args);
+int run_score_command(const std::vector<std::string>& args);
 
 }  // namespace egoreach::cli

@@ -15,10 +15,11 @@ namespace egoreach::db {
 
 struct AssessmentData {
   std::int64_t patient_id = 0;
-  std::string instrument;  // fugl_meyer_ue, arat, box_and_block
-  std::string side;        // left, right
-  double score = 0.0;      // within the instrument's range
-  std::string items;       // item scores, "id=value" separated by ';' (may be empty)
+  std::string instrument;          // fugl_meyer_ue, arat, box_and_block
+  std::string side;                // left, right
+  double score = 0.0;              // within the instrument's range
+  std::string items;               // item scores, "id=value" separated by ';' (may be empty)
+  std::string instrument_version;  // the definition it was scored with; empty for older rows
 };
 
 struct Assessment {

@@ -12,6 +12,8 @@
 //      their own before the version's transaction (an interrupted conversion resumes)
 //   7  checksums of each motion recording and each trial's details (row_checksums.h);
 //      the SQLite application id
+//   8  imported instrument definitions (instrument_definitions.h); the instrument version
+//      of each clinical assessment
 
 #include <cstdint>
 #include <vector>
