@@ -23,6 +23,7 @@ add_library(egoreach_db STATIC
   src/demo_clinic.cpp
   src/dialect.cpp
   src/fhir_export.cpp
+  src/fhir_questionnaire.cpp
   src/instrument_definitions.cpp
   src/maintenance.cpp
   src/motion_bvh_export.cpp

@@ -1,9 +1,15 @@
 #include "egoreach/db/demo_clinic.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <random>
 
 #include <glm/gtc/quaternion.hpp>
+
+#include "egoreach/core/instruments/catalogue.h"
+#include "egoreach/core/instruments/scoring.h"
 
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/assessments.h"
@@ -48,6 +54,143 @@ MotionBlob demo_motion(const glm::dvec3& target, double duration_s) {
   return blob;
 }
 
+// What a patient of `ability` (0 most impaired .. 1 unimpaired) answers on `in`: each item
+// near its range's `ability` fraction (reversed items mirrored, as a consistent patient
+// answers them), then what the instrument's credit rules leave untested removed (ARAT: a
+// 3 on a subtest's first item ends the subtest), so the scorer credits it.
+instruments::Answers demo_answers(const instruments::Instrument& in, double ability,
+                                  std::mt19937& rng, double spread = 0.12) {
+  std::normal_distribution<double> noise(0.0, spread);
+  instruments::Answers out;
+  for (const instruments::Item& item : in.items) {
+    const double level = std::clamp(ability + noise(rng), 0.0, 1.0);
+    const double value = std::round(item.min + level * (item.max - item.min));
+    out[item.id] = item.reversed ? item.min + item.max - value : value;
+  }
+  for (const instruments::CreditRule& rule : in.credits) {
+    const auto when = out.find(rule.when_item);
+    if (when == out.end() || when->second != rule.value)
+      continue;
+    for (const std::string& credited : rule.items)
+      out.erase(credited);
+  }
+  return out;
+}
+
+// Scores `answers` with the instrument's definition (the demo stores no invented score).
+Result<std::map<std::string, double>> demo_scores(const instruments::Instrument& in,
+                                                  const instruments::Answers& answers) {
+  auto scored = instruments::score_answers(in, answers);
+  if (!scored)
+    return make_error("demonstration clinic: " + scored.error());
+  std::map<std::string, double> out;
+  for (const instruments::NamedScore& s : scored.value().scores)
+    out[s.id] = s.value;
+  return out;
+}
+
+std::string item_list(const instruments::Answers& answers) {
+  std::string out;
+  for (const auto& [item, value] : answers)
+    out += (out.empty() ? "" : ";") + item + "=" + std::to_string(static_cast<int>(value));
+  return out;
+}
+
+// A patient's questionnaires and clinical scales over the four weeks before `now`: the
+// characterisation and the baseline scales first, embodiment (VEQ) and motivation (IMI)
+// weekly, the scales again at mid-program and at the end, usability (SUS) and the avatar
+// embodiment questionnaire (AEQ) at the end; the patient improves from `baseline`.
+Status add_demo_instruments(const Database& db, const Principal& t,
+                            const instruments::Catalogue& catalogue, const PatientData& patient,
+                            std::int64_t patient_id, double baseline, std::int64_t now,
+                            std::mt19937& rng) {
+  std::uniform_int_distribution<int> experience(0, 3);
+  const auto record = [&](const std::string& id, double ability, std::int64_t at_ms,
+                          std::optional<instruments::Answers> given = std::nullopt) -> Status {
+    auto in = catalogue.lookup(id);
+    if (!in)
+      return make_error(in.error());
+    QuestionnaireResponseData r;
+    r.patient_id = patient_id;
+    r.instrument = id;
+    r.instrument_version = in.value()->version;
+    r.answers = given ? *given : demo_answers(*in.value(), ability, rng);
+    auto scores = demo_scores(*in.value(), r.answers);
+    if (!scores)
+      return make_error(scores.error());
+    r.scores = std::move(scores).value();
+    if (auto created = QuestionnaireRepository(db).create(t, r, at_ms); !created)
+      return make_error(created.error());
+    return {};
+  };
+  // Box and Block: one row per hand, its own count (the other hand is scored in its row).
+  const auto assess = [&](const std::string& id, const std::string& side, double ability,
+                          std::int64_t at_ms) -> Status {
+    auto in = catalogue.lookup(id);
+    if (!in)
+      return make_error(in.error());
+    const bool per_hand = id == "box_and_block";
+    // A count of 150 blocks varies less from one test to the next than a 0-2 item.
+    instruments::Answers answers = demo_answers(*in.value(), ability, rng, per_hand ? 0.02 : 0.12);
+    auto scores = demo_scores(*in.value(), answers);
+    if (!scores)
+      return make_error(scores.error());
+    AssessmentData a;
+    a.patient_id = patient_id;
+    a.instrument = id;
+    a.instrument_version = in.value()->version;
+    a.side = side;
+    a.score = scores.value().at(per_hand ? side : "total");
+    a.items = per_hand ? item_list({{"blocks_" + side, answers.at("blocks_" + side)}})
+                       : item_list(answers);
+    if (auto created = AssessmentRepository(db).create(t, a, at_ms); !created)
+      return make_error(created.error());
+    return {};
+  };
+
+  const std::int64_t begin = now - 28 * kDayMs;
+  const auto ability_at = [&](std::int64_t at_ms) {
+    return std::min(0.95, baseline + 0.25 * static_cast<double>(at_ms - begin) / (28.0 * kDayMs));
+  };
+  const int year = 1970 + static_cast<int>(static_cast<double>(now) / (365.2425 * kDayMs));
+  const instruments::Answers characterisation = {
+      {"age", std::clamp(year - patient.birth_year.value_or(year - 60), 18, 110) * 1.0},
+      {"sex", patient.sex == "female" ? 1.0
+              : patient.sex == "male" ? 2.0
+                                      : 3.0},
+      {"handedness", patient.handedness == "left" ? 2.0 : 1.0},
+      {"vr_experience", experience(rng) * 1.0},
+      {"headset_experience", experience(rng) * 1.0}};
+  if (Status s = record("characterisation", 0, begin, characterisation); !s)
+    return s;
+  const std::string affected = patient.affected_side;
+  const std::string other = affected == "left" ? "right" : "left";
+  for (const std::int64_t at : {begin, now - 14 * kDayMs, now - kDayMs}) {
+    const double ability = ability_at(at);
+    for (const char* scale : {"fugl_meyer_ue", "arat"}) {
+      if (Status s = assess(scale, affected, ability, at); !s)
+        return s;
+    }
+    // Blocks per minute: about 5-40 with the affected hand, 60-70 with the other.
+    if (Status s = assess("box_and_block", affected, 0.03 + 0.25 * ability, at); !s)
+      return s;
+    if (Status s = assess("box_and_block", other, 0.43, at); !s)
+      return s;
+  }
+  const std::int64_t end = now - kDayMs + 3600 * 1000;
+  for (const std::int64_t at : {now - 21 * kDayMs, now - 14 * kDayMs, now - 7 * kDayMs, end}) {
+    for (const char* questionnaire : {"veq", "imi"}) {
+      if (Status s = record(questionnaire, 0.4 + 0.5 * ability_at(at), at); !s)
+        return s;
+    }
+  }
+  for (const char* questionnaire : {"sus", "aeq"}) {
+    if (Status s = record(questionnaire, 0.75, end); !s)
+      return s;
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<DemoSummary> create_demo_clinic(const Database& db, const DemoOptions& o) {
@@ -60,6 +203,9 @@ Result<DemoSummary> create_demo_clinic(const Database& db, const DemoOptions& o)
                       std::to_string(existing.value().size()) +
                       " patients: the demonstration clinic goes into an empty database");
   }
+  auto catalogue = instruments::load_default_catalogue();
+  if (!catalogue)
+    return make_error("demonstration clinic: " + catalogue.error());
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -149,10 +295,11 @@ Result<DemoSummary> create_demo_clinic(const Database& db, const DemoOptions& o)
     if (!program)
       return make_error(program.error());
 
-    AssessmentData fm{
-        pid.value(), "fugl_meyer_ue", pd.affected_side, std::round(30 + 20 * unit(rng)), "", "1.0"};
-    if (auto r = AssessmentRepository(db).create(t, fm, start); !r)
-      return make_error(r.error());
+    if (Status st = add_demo_instruments(db, t, catalogue.value(), pd, pid.value(),
+                                         0.3 + 0.3 * unit(rng), now, rng);
+        !st) {
+      return make_error(st.error());
+    }
 
     SessionRepository sessions(db);
     TrialRepository trials(db);
@@ -191,24 +338,6 @@ Result<DemoSummary> create_demo_clinic(const Database& db, const DemoOptions& o)
         return make_error(st.error());
       }
       ++summary.sessions;
-    }
-
-    // The System Usability Scale after the last session: 2.5 x (sum over odd items of
-    // (x - 1) + sum over even items of (5 - x)) (SPEC section 6).
-    QuestionnaireResponseData sus;
-    sus.patient_id = pid.value();
-    sus.instrument = "sus";
-    sus.instrument_version = "1.0";
-    double sum = 0;
-    for (int item = 1; item <= 10; ++item) {
-      const double x =
-          item % 2 == 1 ? 4 + (unit(rng) < 0.5 ? 1 : 0) : 1 + (unit(rng) < 0.5 ? 1 : 0);
-      sus.answers["q" + std::to_string(item)] = x;
-      sum += item % 2 == 1 ? x - 1 : 5 - x;
-    }
-    sus.scores["total"] = 2.5 * sum;
-    if (auto r = QuestionnaireRepository(db).create(t, sus, now - kDayMs); !r) {
-      return make_error(r.error());
     }
   }
   return summary;

@@ -1,6 +1,8 @@
 #include "egoreach/db/fhir_export.h"
 
+#include <cmath>
 #include <map>
+#include <set>
 
 #include <QDateTime>
 #include <QJsonArray>
@@ -8,7 +10,10 @@
 #include <QJsonObject>
 #include <QUuid>
 
+#include "egoreach/core/instruments/catalogue.h"
 #include "egoreach/db/assessments.h"
+#include "egoreach/db/fhir_questionnaire.h"
+#include "egoreach/db/instrument_definitions.h"
 #include "egoreach/db/patient_record.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/questionnaires.h"
@@ -82,6 +87,40 @@ QJsonObject observation(const QString& patient, const QJsonObject& code, const Q
       {"effectiveDateTime", effective}};
 }
 
+// An answer as FHIR: integers (every instrument's answers) as valueInteger.
+QJsonObject answer_value(double value) {
+  if (value == std::floor(value) && std::abs(value) < 1e9)
+    return QJsonObject{{"valueInteger", static_cast<int>(value)}};
+  return QJsonObject{{"valueDecimal", value}};
+}
+
+// "id=value;id=value" as stored by the clinical assessments.
+std::map<std::string, double> parse_item_list(const std::string& items) {
+  std::map<std::string, double> out;
+  std::size_t pos = 0;
+  while (pos < items.size()) {
+    const std::size_t end = std::min(items.find(';', pos), items.size());
+    const std::string entry = items.substr(pos, end - pos);
+    const std::size_t eq = entry.find('=');
+    if (eq != std::string::npos && eq > 0) {
+      bool ok = false;
+      const double v = QString::fromStdString(entry.substr(eq + 1)).toDouble(&ok);
+      if (ok)
+        out[entry.substr(0, eq)] = v;
+    }
+    pos = end + 1;
+  }
+  return out;
+}
+
+QJsonArray response_items(const std::map<std::string, double>& answers) {
+  QJsonArray items;
+  for (const auto& [item, value] : answers) {
+    items.append(QJsonObject{{"linkId", qs(item)}, {"answer", QJsonArray{answer_value(value)}}});
+  }
+  return items;
+}
+
 const char* procedure_status(SessionStatus s) {
   switch (s) {
     case SessionStatus::kActive:
@@ -106,6 +145,15 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
   auto progress = TrialRepository(db).progress(who, patient_id);
   if (!progress)
     return make_error(progress.error());
+
+  // The instruments with the texts the clinic imported: each one used is a Questionnaire.
+  auto built_in = instruments::load_default_catalogue();
+  if (!built_in)
+    return make_error(built_in.error());
+  auto catalogue = InstrumentDefinitionRepository(db).apply(
+      who.is_staff() ? who : Principal::local_operator(), std::move(built_in).value());
+  if (!catalogue)
+    return make_error(catalogue.error());
 
   const PatientData& p = record.patient.data;
   const std::string key = "patient/" + p.pseudonym;
@@ -217,48 +265,72 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
     bundle.add(uuid_for(key + "/staircase/" + std::to_string(r.id)), o);
   }
 
+  std::set<std::pair<std::string, std::string>> questionnaires;  // instrument, version
+  const auto questionnaire_response =
+      [&](const std::string& rkey, const std::string& instrument, const std::string& version,
+          const std::map<std::string, double>& answers, std::int64_t at_ms) {
+        const QString uuid = uuid_for(rkey);
+        QJsonObject qr{{"resourceType", "QuestionnaireResponse"},
+                       {"questionnaire", qs(questionnaire_canonical(instrument, version))},
+                       {"status", "completed"},
+                       {"subject", ref(patient_uuid)},
+                       {"authored", when(at_ms)}};
+        if (!answers.empty())
+          qr.insert("item", response_items(answers));
+        bundle.add(uuid, qr);
+        questionnaires.insert({instrument, version});
+        return uuid;
+      };
+  const auto title = [&](const std::string& instrument) {
+    const instruments::Instrument* in = catalogue.value().find(instrument);
+    return in != nullptr ? in->text("en", "title") : instrument;
+  };
+
   for (const Assessment& a : record.assessments) {
     const bool bbt = a.data.instrument == "box_and_block";
+    const std::string akey = key + "/assessment/" + std::to_string(a.id);
     const std::string code = a.data.instrument;
-    QJsonObject o =
-        observation(patient_uuid, local_code(code.c_str(), code.c_str()), when(a.assessed_at_ms));
+    QJsonObject o = observation(patient_uuid, QJsonObject{}, when(a.assessed_at_ms));
     o.insert("code", QJsonObject{{"coding", QJsonArray{QJsonObject{{"system", kEgoReachCodeSystem},
-                                                                   {"code", qs(code)}}}},
-                                 {"text", qs(code)}});
+                                                                   {"code", qs(code)},
+                                                                   {"display", qs(title(code))}}}},
+                                 {"text", qs(title(code) + " total")}});
     o.insert("bodySite", QJsonObject{{"text", qs(a.data.side) + " upper limb"}});
     o.insert("valueQuantity", bbt ? quantity(a.data.score, "/min", "blocks/min")
                                   : quantity(a.data.score, "{score}", "score"));
-    bundle.add(uuid_for(key + "/assessment/" + std::to_string(a.id)), o);
+    // The item scores the total was computed from, against the instrument's Questionnaire.
+    if (const auto items = parse_item_list(a.data.items); !items.empty()) {
+      o.insert("derivedFrom", QJsonArray{ref(questionnaire_response(
+                                  akey + "/items", a.data.instrument, a.data.instrument_version,
+                                  items, a.assessed_at_ms))});
+    }
+    bundle.add(uuid_for(akey), o);
   }
 
   for (const QuestionnaireResponse& q : record.questionnaires) {
     const std::string qkey = key + "/questionnaire/" + std::to_string(q.id);
-    const QString qr_uuid = uuid_for(qkey);
-    QJsonArray items;
-    for (const auto& [item, value] : q.data.answers) {
-      items.append(QJsonObject{{"linkId", qs(item)},
-                               {"answer", QJsonArray{QJsonObject{{"valueDecimal", value}}}}});
-    }
-    QJsonObject qr{{"resourceType", "QuestionnaireResponse"},
-                   {"questionnaire", "urn:egoreach:questionnaire:" + qs(q.data.instrument) + "|" +
-                                         qs(q.data.instrument_version)},
-                   {"status", "completed"},
-                   {"subject", ref(patient_uuid)},
-                   {"authored", when(q.answered_at_ms)}};
-    if (!items.isEmpty())
-      qr.insert("item", items);
-    bundle.add(qr_uuid, qr);
+    const QString qr_uuid = questionnaire_response(
+        qkey, q.data.instrument, q.data.instrument_version, q.data.answers, q.answered_at_ms);
     for (const auto& [scale, score] : q.data.scores) {
       const std::string code = "score-" + q.data.instrument + "-" + scale;
       QJsonObject o = observation(patient_uuid, QJsonObject{}, when(q.answered_at_ms));
       o.insert("code",
                QJsonObject{{"coding", QJsonArray{QJsonObject{{"system", kEgoReachCodeSystem},
                                                              {"code", qs(code)}}}},
-                           {"text", qs(q.data.instrument + " " + scale + " score")}});
+                           {"text", qs(title(q.data.instrument) + ": " + scale)}});
       o.insert("derivedFrom", QJsonArray{ref(qr_uuid)});
       o.insert("valueQuantity", quantity(score, "{score}", "score"));
       bundle.add(uuid_for(qkey + "/" + code), o);
     }
+  }
+
+  // The Questionnaire of every instrument and version answered (an unknown version, of a
+  // row older than the definitions, keeps its canonical reference without a resource).
+  for (const auto& [instrument, version] : questionnaires) {
+    const instruments::Instrument* in = catalogue.value().find(instrument);
+    if (in == nullptr || in->version != version)
+      continue;
+    bundle.add(uuid_for("questionnaire/" + instrument + "/" + version), fhir_questionnaire(*in));
   }
 
   const QJsonObject doc = bundle.bundle(key, detail::now_ms());

@@ -11,10 +11,14 @@
 #include <QSet>
 
 #include "db_test_support.h"
+#include "egoreach/core/instruments/catalogue.h"
 #include "egoreach/core/io/atomic_file.h"
+#include "egoreach/db/assessments.h"
 #include "egoreach/db/demo_clinic.h"
 #include "egoreach/db/fhir_export.h"
+#include "egoreach/db/fhir_questionnaire.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/questionnaires.h"
 #include "egoreach/db/staircase_runs.h"
 
 using namespace egoreach;
@@ -30,6 +34,8 @@ class TestFhirExport : public QObject {
   void validator_rejects_invalid_r4();
   void pseudonymised_unless_identified();
   void censored_jnd_is_a_bound();
+  void responses_refer_to_their_questionnaires();
+  void every_instrument_is_a_valid_questionnaire();
 
  private:
   // Runs the R4 validator on a file; skips (with the reason) when it is not installed.
@@ -80,13 +86,34 @@ void TestFhirExport::bundle_is_structurally_complete() {
     counts[r["resourceType"].toString()]++;
     QCOMPARE(entry["fullUrl"].toString(), "urn:uuid:" + r["id"].toString());
   }
-  // The demo patient: 2 sessions of 5 trials, 1 staircase run, 1 Fugl-Meyer, 1 SUS.
+  // The demo patient: 2 sessions of 5 trials, 1 staircase run, and its questionnaires and
+  // clinical scales, each of those with item answers also a QuestionnaireResponse.
+  auto questionnaires = QuestionnaireRepository(*db_).list_for_patient(therapist(), patient_);
+  auto assessments = AssessmentRepository(*db_).list_for_patient(therapist(), patient_);
+  QVERIFY(questionnaires.ok() && assessments.ok());
+  QVERIFY(questionnaires.value().size() >= 11);  // characterisation, VEQ, IMI x 4, SUS, AEQ
+  QCOMPARE(assessments.value().size(), std::size_t{12});  // FM, ARAT, BBT x 2 hands, x 3
+  int scores = 0;
+  QSet<QString> instruments;
+  for (const QuestionnaireResponse& q : questionnaires.value()) {
+    scores += static_cast<int>(q.data.scores.size());
+    instruments.insert(QString::fromStdString(q.data.instrument));
+  }
+  for (const Assessment& a : assessments.value()) {
+    QVERIFY(!a.data.items.empty());
+    QCOMPARE(a.data.instrument_version, std::string("1.0"));
+    instruments.insert(QString::fromStdString(a.data.instrument));
+  }
   QCOMPARE(counts["Patient"], 1);
   QCOMPARE(counts["Procedure"], 2);
-  QCOMPARE(counts["QuestionnaireResponse"], 1);
+  QCOMPARE(counts["QuestionnaireResponse"],
+           static_cast<int>(questionnaires.value().size() + assessments.value().size()));
+  QCOMPARE(counts["Questionnaire"], instruments.size());
+  QCOMPARE(instruments.size(), 8);  // every built-in one but the per-trial detection question
   // Per session: trial count, success rate, gain, peak speed, movement time, SPARC, LDLJ
-  // (7); plus the JND, the Fugl-Meyer score and the SUS total.
-  QCOMPARE(counts["Observation"], 2 * 7 + 3);
+  // (7); plus the JND, one per clinical scale total and one per questionnaire score.
+  QCOMPARE(counts["Observation"],
+           2 * 7 + 1 + static_cast<int>(assessments.value().size()) + scores);
   int quantities = 0;
   for (const QJsonValue& e : b["entry"].toArray()) {
     const QJsonObject r = e.toObject()["resource"].toObject();
@@ -109,7 +136,7 @@ void TestFhirExport::bundle_is_structurally_complete() {
       QCOMPARE(coding["system"].toString(), QString::fromLatin1(kEgoReachCodeSystem));
     }
   }
-  QCOMPARE(quantities, 2 * 6 + 3);
+  QCOMPARE(quantities, 2 * 6 + 1 + static_cast<int>(assessments.value().size()) + scores);
   QVERIFY(bundle_.find("\"code\": \"dB\"") != std::string::npos);
   QVERIFY(bundle_.find("\"code\": \"m/s\"") != std::string::npos);
 }
@@ -147,6 +174,81 @@ void TestFhirExport::censored_jnd_is_a_bound() {
   QTemporaryDir dir;
   const std::string file = dir.filePath(QStringLiteral("censored.json")).toStdString();
   QVERIFY(replace_file_atomically(file, bundle.value()).ok());
+  int code = 0;
+  const QString out = validate(QString::fromStdString(file), &code);
+  if (code == -1)
+    QSKIP(qPrintable(out));
+  QVERIFY2(code == 0, qPrintable(out));
+}
+
+void TestFhirExport::responses_refer_to_their_questionnaires() {
+  QMap<QString, QJsonObject> questionnaires;  // "url|version" -> Questionnaire
+  QMap<QString, QJsonObject> by_url;          // fullUrl -> resource
+  const QJsonArray entries = parse(bundle_)["entry"].toArray();
+  for (const QJsonValue& e : entries) {
+    const QJsonObject r = e.toObject()["resource"].toObject();
+    by_url[e.toObject()["fullUrl"].toString()] = r;
+    if (r["resourceType"].toString() == "Questionnaire")
+      questionnaires[r["url"].toString() + "|" + r["version"].toString()] = r;
+  }
+  int responses = 0, scale_totals = 0;
+  for (const QJsonObject& r : by_url) {
+    if (r["resourceType"].toString() == "QuestionnaireResponse") {
+      ++responses;
+      const QString canonical = r["questionnaire"].toString();
+      QVERIFY2(questionnaires.contains(canonical), qPrintable(canonical));
+      // Every answer is one of the Questionnaire's items, an integer within its range.
+      QMap<QString, QJsonObject> items;
+      for (const QJsonValue& i : questionnaires[canonical]["item"].toArray())
+        items[i.toObject()["linkId"].toString()] = i.toObject();
+      for (const QJsonValue& i : r["item"].toArray()) {
+        const QString link = i.toObject()["linkId"].toString();
+        QVERIFY2(items.contains(link), qPrintable(canonical + " " + link));
+        const QJsonArray range = items[link]["extension"].toArray();
+        const int value =
+            i.toObject()["answer"].toArray()[0].toObject()["valueInteger"].toInt(-999);
+        QVERIFY(value >= range[0].toObject()["valueInteger"].toInt());
+        QVERIFY(value <= range[1].toObject()["valueInteger"].toInt());
+      }
+    }
+    // A clinical scale's total is derived from the response holding its item scores.
+    const QJsonArray coding = r["code"].toObject()["coding"].toArray();
+    const QString code =
+        coding.isEmpty() ? QString() : coding.first().toObject()["code"].toString();
+    if (code == "fugl_meyer_ue" || code == "arat" || code == "box_and_block") {
+      ++scale_totals;
+      const QString from = r["derivedFrom"].toArray()[0].toObject()["reference"].toString();
+      QCOMPARE(by_url[from]["resourceType"].toString(), QStringLiteral("QuestionnaireResponse"));
+      QVERIFY(by_url[from]["questionnaire"].toString().startsWith(
+          "urn:egoreach:questionnaire:" + code + "|"));
+    }
+  }
+  QVERIFY(responses > 0);
+  QCOMPARE(scale_totals, 12);
+}
+
+void TestFhirExport::every_instrument_is_a_valid_questionnaire() {
+  auto catalogue = instruments::load_default_catalogue();
+  QVERIFY2(catalogue.ok(), catalogue.ok() ? "" : catalogue.error().c_str());
+  QJsonArray entries;
+  int n = 0;
+  for (const instruments::Instrument& in : catalogue.value().all()) {
+    QJsonObject q = fhir_questionnaire(in);
+    q.insert("id", QStringLiteral("q%1").arg(++n));
+    QCOMPARE(q["item"].toArray().size() - (q["item"].toArray()[0].toObject()["type"] == "display"),
+             static_cast<qsizetype>(in.items.size()));
+    QCOMPARE(q["url"].toString().toStdString() + "|" + in.version,
+             questionnaire_canonical(in.id, in.version));
+    // What is unconfirmed is said in the resource.
+    QCOMPARE(q["description"].toString().contains("Unconfirmed"), !in.unconfirmed.empty());
+    entries.append(QJsonObject{
+        {"fullUrl", "urn:uuid:00000000-0000-4000-8000-00000000000" + QString::number(n)},
+        {"resource", q}});
+  }
+  const QJsonObject bundle{{"resourceType", "Bundle"}, {"type", "collection"}, {"entry", entries}};
+  QTemporaryDir dir;
+  const std::string file = dir.filePath(QStringLiteral("questionnaires.json")).toStdString();
+  QVERIFY(replace_file_atomically(file, QJsonDocument(bundle).toJson().toStdString()).ok());
   int code = 0;
   const QString out = validate(QString::fromStdString(file), &code);
   if (code == -1)

@@ -1,8 +1,12 @@
 #pragma once
 // A demonstration clinic: an administrator and a therapist account, several patients
 // with kiosk accounts, calibrations, staircase runs, prescriptions and a few sessions per
-// patient played by simulated patients (trials with metrics and motion), questionnaires
-// and clinical assessments. Deterministic for a given seed.
+// patient played by simulated patients (trials with metrics and motion), and over the
+// four weeks before now each patient's questionnaires (characterisation, VEQ and IMI
+// weekly, SUS and AEQ at the end) and clinical scales (Fugl-Meyer, ARAT, Box and Block at
+// baseline, mid-program and the end, improving), answered item by item and scored by
+// core's scorer on the built-in definitions (instruments::load_default_catalogue()).
+// Deterministic for a given seed.
 
 #include <cstdint>
 #include <string>

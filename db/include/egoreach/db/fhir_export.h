@@ -1,7 +1,9 @@
 #pragma once
 // FHIR R4 export of one patient: a Bundle of type "collection" holding the Patient, a
 // Procedure per session, Observations (JND, gain, kinematic metrics, questionnaire and
-// clinical scores; UCUM units) and a QuestionnaireResponse per questionnaire. Codes of
+// clinical scores; UCUM units), a QuestionnaireResponse per questionnaire and per
+// clinical assessment's item scores, and the Questionnaire of each instrument they
+// answer (fhir_questionnaire.h; with the texts the clinic imported). Codes of
 // our own measures come from the local code system kEgoReachCodeSystem, documented in
 // docs/database.md. Pseudonymised unless `identified`: no name, birth year only.
 
