@@ -255,7 +255,9 @@ class Reader {
     for (std::size_t k = 2; k < w.words.size(); ++k) {
       if (w.words[k] == "reversed") {
         it.reversed = true;
-      } else if (w.words[k] == "range" && k + 2 < w.words.size()) {
+      } else if (w.words[k] == "range") {
+        if (k + 2 >= w.words.size())
+          return fail("item '" + id + "': range needs MIN MAX");
         auto r = parse_range(w.words[k + 1], w.words[k + 2], "item '" + id + "'");
         if (!r)
           return make_error(r.error());
