@@ -128,7 +128,9 @@ void TestCsvExport::export_round_trips_through_a_parser() {
   q.instrument_version = "1.0";
   q.scores = {{"total", 72.5}};
   QVERIFY(QuestionnaireRepository(db).create(therapist(), q).ok());
-  QVERIFY(AssessmentRepository(db).create(therapist(), {p, "box_and_block", "right", 31, ""}).ok());
+  QVERIFY(AssessmentRepository(db)
+              .create(therapist(), {p, "box_and_block", "right", 31, "", "1.0"})
+              .ok());
   StaircaseRunData sr;
   sr.patient_id = p;
   sr.jnd_db = 4.25;

@@ -382,13 +382,18 @@ void TestRepositories::calibrations_staircases_questionnaires_assessments() {
   QCOMPARE(responses.value()[0].data.scores.at("total"), 100.0);
 
   AssessmentRepository a(db);
-  QVERIFY(a.create(therapist(), {p, "fugl_meyer_ue", "left", 66, "a1=2"}).ok());
-  auto over = a.create(therapist(), {p, "fugl_meyer_ue", "left", 67, ""});
+  QVERIFY(a.create(therapist(), {p, "fugl_meyer_ue", "left", 66, "a1=2", "1.0"}).ok());
+  auto over = a.create(therapist(), {p, "fugl_meyer_ue", "left", 67, "", "1.0"});
   QVERIFY(!over.ok() && over.error().find("0.000000..66.000000") != std::string::npos);
-  QVERIFY(!a.create(therapist(), {p, "arat", "left", 58, ""}).ok());
-  QVERIFY(!a.create(therapist(), {p, "mmse", "left", 5, ""}).ok());
-  QVERIFY(!a.create(therapist(), {p, "arat", "middle", 5, ""}).ok());
+  QVERIFY(!a.create(therapist(), {p, "arat", "left", 58, "", "1.0"}).ok());
+  QVERIFY(!a.create(therapist(), {p, "mmse", "left", 5, "", "1.0"}).ok());
+  QVERIFY(!a.create(therapist(), {p, "arat", "middle", 5, "", "1.0"}).ok());
   QCOMPARE(a.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+  // The instrument version is stored; empty (NULL) for a row recorded without one.
+  QCOMPARE(a.list_for_patient(therapist(), p).value()[0].data.instrument_version,
+           std::string("1.0"));
+  QVERIFY(a.create(therapist(), {p, "arat", "right", 20, "", ""}).ok());
+  QCOMPARE(a.list_for_patient(therapist(), p).value()[1].data.instrument_version, std::string());
 }
 
 void TestRepositories::censored_jnds_migrate_and_round_trip() {
