@@ -136,7 +136,9 @@ void TestRowChecksums::commit_writes_the_checksums_of_what_is_stored() {
   auto opened = Database::open(scratch.location());
   QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
   const Database& db = opened.value();
-  QCOMPARE(db.schema_version().value(), kRowChecksumVersion);
+  // A new database has the checksums (and whatever later versions add).
+  QCOMPARE(db.schema_version().value(), latest_schema_version());
+  QVERIFY(latest_schema_version() >= kRowChecksumVersion);
   const auto ids = seed_clinic(db, 2, 3);
   QCOMPARE(ids.size(), std::size_t{6});
   // A trial without details or motion: both checksums stay NULL.
