@@ -92,6 +92,7 @@ void MainWindow::build_staff_pages(db::PasswordCost cost) {
     show_widget(progress_);
   });
   connect(patient_, &PatientPage::session_opened, this, &MainWindow::open_session);
+  connect(patient_, &PatientPage::archive_changed, this, [this] { patients_->reload(); });
   connect(progress_, &ProgressPage::session_opened, this, &MainWindow::open_session);
   connect(program_, &ProgramPage::saved, this,
           [this](std::int64_t id) { patient_->show_patient(id); });

@@ -151,6 +151,58 @@
         <source>Restoring the database…</source>
         <translation>Datenbank wird wiederhergestellt…</translation>
     </message>
+    <message>
+        <source>exponential, near the body</source>
+        <translation>exponentiell, nahe am Körper</translation>
+    </message>
+    <message>
+        <source>cosine, near the body</source>
+        <translation>Kosinus, nahe am Körper</translation>
+    </message>
+    <message>
+        <source>uniform gain</source>
+        <translation>gleichmäßige Verstärkung</translation>
+    </message>
+    <message>
+        <source>Choose a distortion function.</source>
+        <translation>Wählen Sie eine Verzerrungsfunktion.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1 m.</source>
+        <translation>Zwischen -%1 und +%1 m.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1.</source>
+        <translation>Zwischen -%1 und +%1.</translation>
+    </message>
+    <message>
+        <source>Between %1 and %2 m.</source>
+        <translation>Zwischen %1 und %2 m.</translation>
+    </message>
+    <message>
+        <source>The gain policies adapt a uniform gain: an exponential or cosine distortion takes the fixed policy.</source>
+        <translation>Die Verstärkungsstrategien passen eine gleichmäßige Verstärkung an: eine exponentielle oder Kosinus-Verzerrung verwendet die feste Strategie.</translation>
+    </message>
+    <message>
+        <source>An exponential or cosine distortion has no uniform gain: set it to 0 dB.</source>
+        <translation>Eine exponentielle oder Kosinus-Verzerrung hat keine gleichmäßige Verstärkung: setzen Sie sie auf 0 dB.</translation>
+    </message>
+    <message>
+        <source>A strength of 0 leaves the movement as it is.</source>
+        <translation>Eine Stärke von 0 lässt die Bewegung unverändert.</translation>
+    </message>
+    <message>
+        <source>The cosine strength %1 m is beyond the action range / pi (%2 m): the displayed hand will move backwards while the real hand moves forwards.</source>
+        <translation>Die Kosinus-Stärke %1 m übersteigt den Wirkungsbereich / pi (%2 m): die angezeigte Hand bewegt sich rückwärts, während die echte Hand vorwärts geht.</translation>
+    </message>
+    <message>
+        <source>The distortion amplifies the movement but the safety limits allow no amplification (highest gain %1).</source>
+        <translation>Die Verzerrung verstärkt die Bewegung, aber die Sicherheitsgrenzen erlauben keine Verstärkung (höchste Verstärkung %1).</translation>
+    </message>
+    <message>
+        <source>The distortion hinders the movement but the safety limits allow no hindrance (lowest gain %1).</source>
+        <translation>Die Verzerrung bremst die Bewegung, aber die Sicherheitsgrenzen erlauben kein Bremsen (niedrigste Verstärkung %1).</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -871,6 +923,82 @@
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
         <translation>Geben Sie die Körpergröße im Stehen in Metern an, mehr als %1 und weniger als %2.</translation>
     </message>
+    <message>
+        <source>Default body of the height</source>
+        <translation>Standardkörper der Größe</translation>
+    </message>
+    <message>
+        <source>Measured with a tape</source>
+        <translation>Mit dem Maßband gemessen</translation>
+    </message>
+    <message>
+        <source>Read from a calibration recording</source>
+        <translation>Aus einer Kalibrierungsaufnahme gelesen</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to shoulder joint</source>
+        <translation>Meter, Schultergelenk zu Schultergelenk</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to elbow</source>
+        <translation>Meter, Schultergelenk bis Ellbogen</translation>
+    </message>
+    <message>
+        <source>metres, elbow to wrist</source>
+        <translation>Meter, Ellbogen bis Handgelenk</translation>
+    </message>
+    <message>
+        <source>&amp;Read a recording…</source>
+        <translation>Aufnahme &amp;lesen…</translation>
+    </message>
+    <message>
+        <source>&amp;Body:</source>
+        <translation>&amp;Körper:</translation>
+    </message>
+    <message>
+        <source>Calibration recording:</source>
+        <translation>Kalibrierungsaufnahme:</translation>
+    </message>
+    <message>
+        <source>Shoulder &amp;width (m):</source>
+        <translation>Schulter&amp;breite (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Upper arm (m):</source>
+        <translation>&amp;Oberarm (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Forearm (m):</source>
+        <translation>&amp;Unterarm (m):</translation>
+    </message>
+    <message>
+        <source>Calibration recording</source>
+        <translation>Kalibrierungsaufnahme</translation>
+    </message>
+    <message>
+        <source>BVH recordings (*.bvh)</source>
+        <translation>BVH-Aufnahmen (*.bvh)</translation>
+    </message>
+    <message>
+        <source>No recording read yet.</source>
+        <translation>Noch keine Aufnahme gelesen.</translation>
+    </message>
+    <message>
+        <source>This recording cannot give the body: %1</source>
+        <translation>Diese Aufnahme kann den Körper nicht liefern: %1</translation>
+    </message>
+    <message>
+        <source>Read the patient&apos;s calibration recording, or choose another body.</source>
+        <translation>Lesen Sie die Kalibrierungsaufnahme des Patienten, oder wählen Sie einen anderen Körper.</translation>
+    </message>
+    <message>
+        <source>A measured body needs the standing height.</source>
+        <translation>Ein gemessener Körper braucht die Körpergröße im Stehen.</translation>
+    </message>
+    <message>
+        <source>Enter the length in metres, more than %1 and less than %2.</source>
+        <translation>Geben Sie die Länge in Metern ein, mehr als %1 und weniger als %2.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
@@ -893,6 +1021,10 @@
     <message>
         <source>Last session</source>
         <translation>Letzte Sitzung</translation>
+    </message>
+    <message>
+        <source>%1 (archived)</source>
+        <translation>%1 (archiviert)</translation>
     </message>
 </context>
 <context>
@@ -920,6 +1052,22 @@
     <message>
         <source>Patients</source>
         <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>Which patients to list</source>
+        <translation>Welche Patienten aufgelistet werden</translation>
+    </message>
+    <message>
+        <source>Patients in care</source>
+        <translation>Patienten in Behandlung</translation>
+    </message>
+    <message>
+        <source>Archived patients</source>
+        <translation>Archivierte Patienten</translation>
+    </message>
+    <message>
+        <source>All patients</source>
+        <translation>Alle Patienten</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1204,62 @@ Kalibriert am %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Kalibrierung…</translation>
     </message>
+    <message>
+        <source>Archive %1? The record is kept and exported, but the patient leaves the list and gets no new program or session until restored.</source>
+        <translation>%1 archivieren? Die Akte bleibt erhalten und wird exportiert, aber der Patient verlässt die Liste und erhält bis zur Wiederherstellung kein neues Programm und keine neue Sitzung.</translation>
+    </message>
+    <message>
+        <source>Restore %1 to the patients in care?</source>
+        <translation>%1 wieder zu den Patienten in Behandlung nehmen?</translation>
+    </message>
+    <message>
+        <source>Archive the patient</source>
+        <translation>Patienten archivieren</translation>
+    </message>
+    <message>
+        <source>Restore the patient</source>
+        <translation>Patienten wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore</source>
+        <translation>Wieder&amp;herstellen</translation>
+    </message>
+    <message>
+        <source>&amp;Archive…</source>
+        <translation>&amp;Archivieren…</translation>
+    </message>
+    <message>
+        <source>Archived on %1: no new program or session until restored.</source>
+        <translation>Archiviert am %1: kein neues Programm und keine Sitzung bis zur Wiederherstellung.</translation>
+    </message>
+    <message>
+        <source>measured with a tape</source>
+        <translation>mit dem Maßband gemessen</translation>
+    </message>
+    <message>
+        <source>read from the calibration recording %1</source>
+        <translation>aus der Kalibrierungsaufnahme %1 gelesen</translation>
+    </message>
+    <message>
+        <source>Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, forearm %5 m).</source>
+        <translation>Körper in den Spielen: %1 (Größe %2 m, Schulterbreite %3 m, Oberarm %4 m, Unterarm %5 m).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (not measured).</source>
+        <translation>Körper in den Spielen: der Standardkörper einer Größe von %1 m (nicht gemessen).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (neither height nor body measured).</source>
+        <translation>Körper in den Spielen: der Standardkörper einer Größe von %1 m (weder Größe noch Körper gemessen).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1</source>
+        <translation>Verzerrung: %1</translation>
+    </message>
+    <message>
+        <source>Distortion: %1, strength %2, action range %3 m</source>
+        <translation>Verzerrung: %1, Stärke %2, Wirkungsbereich %3 m</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1106,6 +1310,18 @@ Kalibriert am %2</translation>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
         <translation>Gespeichert: Dies ist jetzt das aktive Programm des Patienten.</translation>
+    </message>
+    <message>
+        <source>&amp;Distortion:</source>
+        <translation>&amp;Verzerrung:</translation>
+    </message>
+    <message>
+        <source>&amp;Strength (exponential: no unit; cosine: m):</source>
+        <translation>&amp;Stärke (exponentiell: ohne Einheit; Kosinus: m):</translation>
+    </message>
+    <message>
+        <source>&amp;Action range:</source>
+        <translation>&amp;Wirkungsbereich:</translation>
     </message>
 </context>
 <context>

@@ -151,6 +151,58 @@
         <source>Restoring the database…</source>
         <translation>Restoring the database…</translation>
     </message>
+    <message>
+        <source>exponential, near the body</source>
+        <translation>exponential, near the body</translation>
+    </message>
+    <message>
+        <source>cosine, near the body</source>
+        <translation>cosine, near the body</translation>
+    </message>
+    <message>
+        <source>uniform gain</source>
+        <translation>uniform gain</translation>
+    </message>
+    <message>
+        <source>Choose a distortion function.</source>
+        <translation>Choose a distortion function.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1 m.</source>
+        <translation>Between -%1 and +%1 m.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1.</source>
+        <translation>Between -%1 and +%1.</translation>
+    </message>
+    <message>
+        <source>Between %1 and %2 m.</source>
+        <translation>Between %1 and %2 m.</translation>
+    </message>
+    <message>
+        <source>The gain policies adapt a uniform gain: an exponential or cosine distortion takes the fixed policy.</source>
+        <translation>The gain policies adapt a uniform gain: an exponential or cosine distortion takes the fixed policy.</translation>
+    </message>
+    <message>
+        <source>An exponential or cosine distortion has no uniform gain: set it to 0 dB.</source>
+        <translation>An exponential or cosine distortion has no uniform gain: set it to 0 dB.</translation>
+    </message>
+    <message>
+        <source>A strength of 0 leaves the movement as it is.</source>
+        <translation>A strength of 0 leaves the movement as it is.</translation>
+    </message>
+    <message>
+        <source>The cosine strength %1 m is beyond the action range / pi (%2 m): the displayed hand will move backwards while the real hand moves forwards.</source>
+        <translation>The cosine strength %1 m is beyond the action range / pi (%2 m): the displayed hand will move backwards while the real hand moves forwards.</translation>
+    </message>
+    <message>
+        <source>The distortion amplifies the movement but the safety limits allow no amplification (highest gain %1).</source>
+        <translation>The distortion amplifies the movement but the safety limits allow no amplification (highest gain %1).</translation>
+    </message>
+    <message>
+        <source>The distortion hinders the movement but the safety limits allow no hindrance (lowest gain %1).</source>
+        <translation>The distortion hinders the movement but the safety limits allow no hindrance (lowest gain %1).</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -871,6 +923,82 @@
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
         <translation>Enter the standing height in metres, more than %1 and less than %2.</translation>
     </message>
+    <message>
+        <source>Default body of the height</source>
+        <translation>Default body of the height</translation>
+    </message>
+    <message>
+        <source>Measured with a tape</source>
+        <translation>Measured with a tape</translation>
+    </message>
+    <message>
+        <source>Read from a calibration recording</source>
+        <translation>Read from a calibration recording</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to shoulder joint</source>
+        <translation>metres, shoulder joint to shoulder joint</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to elbow</source>
+        <translation>metres, shoulder joint to elbow</translation>
+    </message>
+    <message>
+        <source>metres, elbow to wrist</source>
+        <translation>metres, elbow to wrist</translation>
+    </message>
+    <message>
+        <source>&amp;Read a recording…</source>
+        <translation>&amp;Read a recording…</translation>
+    </message>
+    <message>
+        <source>&amp;Body:</source>
+        <translation>&amp;Body:</translation>
+    </message>
+    <message>
+        <source>Calibration recording:</source>
+        <translation>Calibration recording:</translation>
+    </message>
+    <message>
+        <source>Shoulder &amp;width (m):</source>
+        <translation>Shoulder &amp;width (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Upper arm (m):</source>
+        <translation>&amp;Upper arm (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Forearm (m):</source>
+        <translation>&amp;Forearm (m):</translation>
+    </message>
+    <message>
+        <source>Calibration recording</source>
+        <translation>Calibration recording</translation>
+    </message>
+    <message>
+        <source>BVH recordings (*.bvh)</source>
+        <translation>BVH recordings (*.bvh)</translation>
+    </message>
+    <message>
+        <source>No recording read yet.</source>
+        <translation>No recording read yet.</translation>
+    </message>
+    <message>
+        <source>This recording cannot give the body: %1</source>
+        <translation>This recording cannot give the body: %1</translation>
+    </message>
+    <message>
+        <source>Read the patient&apos;s calibration recording, or choose another body.</source>
+        <translation>Read the patient&apos;s calibration recording, or choose another body.</translation>
+    </message>
+    <message>
+        <source>A measured body needs the standing height.</source>
+        <translation>A measured body needs the standing height.</translation>
+    </message>
+    <message>
+        <source>Enter the length in metres, more than %1 and less than %2.</source>
+        <translation>Enter the length in metres, more than %1 and less than %2.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
@@ -893,6 +1021,10 @@
     <message>
         <source>Last session</source>
         <translation>Last session</translation>
+    </message>
+    <message>
+        <source>%1 (archived)</source>
+        <translation>%1 (archived)</translation>
     </message>
 </context>
 <context>
@@ -920,6 +1052,22 @@
     <message>
         <source>Patients</source>
         <translation>Patients</translation>
+    </message>
+    <message>
+        <source>Which patients to list</source>
+        <translation>Which patients to list</translation>
+    </message>
+    <message>
+        <source>Patients in care</source>
+        <translation>Patients in care</translation>
+    </message>
+    <message>
+        <source>Archived patients</source>
+        <translation>Archived patients</translation>
+    </message>
+    <message>
+        <source>All patients</source>
+        <translation>All patients</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1204,62 @@ Calibrated %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibration…</translation>
     </message>
+    <message>
+        <source>Archive %1? The record is kept and exported, but the patient leaves the list and gets no new program or session until restored.</source>
+        <translation>Archive %1? The record is kept and exported, but the patient leaves the list and gets no new program or session until restored.</translation>
+    </message>
+    <message>
+        <source>Restore %1 to the patients in care?</source>
+        <translation>Restore %1 to the patients in care?</translation>
+    </message>
+    <message>
+        <source>Archive the patient</source>
+        <translation>Archive the patient</translation>
+    </message>
+    <message>
+        <source>Restore the patient</source>
+        <translation>Restore the patient</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore</source>
+        <translation>Res&amp;tore</translation>
+    </message>
+    <message>
+        <source>&amp;Archive…</source>
+        <translation>&amp;Archive…</translation>
+    </message>
+    <message>
+        <source>Archived on %1: no new program or session until restored.</source>
+        <translation>Archived on %1: no new program or session until restored.</translation>
+    </message>
+    <message>
+        <source>measured with a tape</source>
+        <translation>measured with a tape</translation>
+    </message>
+    <message>
+        <source>read from the calibration recording %1</source>
+        <translation>read from the calibration recording %1</translation>
+    </message>
+    <message>
+        <source>Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, forearm %5 m).</source>
+        <translation>Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, forearm %5 m).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (not measured).</source>
+        <translation>Body in the games: the default body of a %1 m height (not measured).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (neither height nor body measured).</source>
+        <translation>Body in the games: the default body of a %1 m height (neither height nor body measured).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1</source>
+        <translation>Distortion: %1</translation>
+    </message>
+    <message>
+        <source>Distortion: %1, strength %2, action range %3 m</source>
+        <translation>Distortion: %1, strength %2, action range %3 m</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1106,6 +1310,18 @@ Calibrated %2</translation>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
         <translation>Saved: this is now the patient&apos;s active program.</translation>
+    </message>
+    <message>
+        <source>&amp;Distortion:</source>
+        <translation>&amp;Distortion:</translation>
+    </message>
+    <message>
+        <source>&amp;Strength (exponential: no unit; cosine: m):</source>
+        <translation>&amp;Strength (exponential: no unit; cosine: m):</translation>
+    </message>
+    <message>
+        <source>&amp;Action range:</source>
+        <translation>&amp;Action range:</translation>
     </message>
 </context>
 <context>

@@ -151,6 +151,58 @@
         <source>Restoring the database…</source>
         <translation>Restauration de la base…</translation>
     </message>
+    <message>
+        <source>exponential, near the body</source>
+        <translation>exponentielle, près du corps</translation>
+    </message>
+    <message>
+        <source>cosine, near the body</source>
+        <translation>cosinus, près du corps</translation>
+    </message>
+    <message>
+        <source>uniform gain</source>
+        <translation>gain uniforme</translation>
+    </message>
+    <message>
+        <source>Choose a distortion function.</source>
+        <translation>Choisissez une fonction de distorsion.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1 m.</source>
+        <translation>Entre -%1 et +%1 m.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1.</source>
+        <translation>Entre -%1 et +%1.</translation>
+    </message>
+    <message>
+        <source>Between %1 and %2 m.</source>
+        <translation>Entre %1 et %2 m.</translation>
+    </message>
+    <message>
+        <source>The gain policies adapt a uniform gain: an exponential or cosine distortion takes the fixed policy.</source>
+        <translation>Les politiques de gain adaptent un gain uniforme : une distorsion exponentielle ou cosinus prend la politique fixe.</translation>
+    </message>
+    <message>
+        <source>An exponential or cosine distortion has no uniform gain: set it to 0 dB.</source>
+        <translation>Une distorsion exponentielle ou cosinus n’a pas de gain uniforme : mettez-le à 0 dB.</translation>
+    </message>
+    <message>
+        <source>A strength of 0 leaves the movement as it is.</source>
+        <translation>Une force de 0 laisse le mouvement tel quel.</translation>
+    </message>
+    <message>
+        <source>The cosine strength %1 m is beyond the action range / pi (%2 m): the displayed hand will move backwards while the real hand moves forwards.</source>
+        <translation>La force cosinus %1 m dépasse la portée d’action / pi (%2 m) : la main affichée reculera pendant que la main réelle avance.</translation>
+    </message>
+    <message>
+        <source>The distortion amplifies the movement but the safety limits allow no amplification (highest gain %1).</source>
+        <translation>La distorsion amplifie le mouvement mais les limites de sécurité n’autorisent aucune amplification (gain le plus haut %1).</translation>
+    </message>
+    <message>
+        <source>The distortion hinders the movement but the safety limits allow no hindrance (lowest gain %1).</source>
+        <translation>La distorsion freine le mouvement mais les limites de sécurité n’autorisent aucun freinage (gain le plus bas %1).</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -871,6 +923,82 @@
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
         <translation>Saisissez la taille debout en mètres, plus de %1 et moins de %2.</translation>
     </message>
+    <message>
+        <source>Default body of the height</source>
+        <translation>Corps par défaut de la taille</translation>
+    </message>
+    <message>
+        <source>Measured with a tape</source>
+        <translation>Mesuré au mètre ruban</translation>
+    </message>
+    <message>
+        <source>Read from a calibration recording</source>
+        <translation>Lu dans un enregistrement de calibration</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to shoulder joint</source>
+        <translation>mètres, d’articulation d’épaule à articulation d’épaule</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to elbow</source>
+        <translation>mètres, de l’épaule au coude</translation>
+    </message>
+    <message>
+        <source>metres, elbow to wrist</source>
+        <translation>mètres, du coude au poignet</translation>
+    </message>
+    <message>
+        <source>&amp;Read a recording…</source>
+        <translation>&amp;Lire un enregistrement…</translation>
+    </message>
+    <message>
+        <source>&amp;Body:</source>
+        <translation>&amp;Corps :</translation>
+    </message>
+    <message>
+        <source>Calibration recording:</source>
+        <translation>Enregistrement de calibration :</translation>
+    </message>
+    <message>
+        <source>Shoulder &amp;width (m):</source>
+        <translation>&amp;Largeur d’épaules (m) :</translation>
+    </message>
+    <message>
+        <source>&amp;Upper arm (m):</source>
+        <translation>&amp;Bras (m) :</translation>
+    </message>
+    <message>
+        <source>&amp;Forearm (m):</source>
+        <translation>&amp;Avant-bras (m) :</translation>
+    </message>
+    <message>
+        <source>Calibration recording</source>
+        <translation>Enregistrement de calibration</translation>
+    </message>
+    <message>
+        <source>BVH recordings (*.bvh)</source>
+        <translation>Enregistrements BVH (*.bvh)</translation>
+    </message>
+    <message>
+        <source>No recording read yet.</source>
+        <translation>Aucun enregistrement lu pour l’instant.</translation>
+    </message>
+    <message>
+        <source>This recording cannot give the body: %1</source>
+        <translation>Cet enregistrement ne peut pas donner le corps : %1</translation>
+    </message>
+    <message>
+        <source>Read the patient&apos;s calibration recording, or choose another body.</source>
+        <translation>Lisez l’enregistrement de calibration du patient, ou choisissez un autre corps.</translation>
+    </message>
+    <message>
+        <source>A measured body needs the standing height.</source>
+        <translation>Un corps mesuré a besoin de la taille debout.</translation>
+    </message>
+    <message>
+        <source>Enter the length in metres, more than %1 and less than %2.</source>
+        <translation>Saisissez la longueur en mètres, plus de %1 et moins de %2.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
@@ -893,6 +1021,10 @@
     <message>
         <source>Last session</source>
         <translation>Dernière séance</translation>
+    </message>
+    <message>
+        <source>%1 (archived)</source>
+        <translation>%1 (archivé)</translation>
     </message>
 </context>
 <context>
@@ -920,6 +1052,22 @@
     <message>
         <source>Patients</source>
         <translation>Patients</translation>
+    </message>
+    <message>
+        <source>Which patients to list</source>
+        <translation>Quels patients lister</translation>
+    </message>
+    <message>
+        <source>Patients in care</source>
+        <translation>Patients suivis</translation>
+    </message>
+    <message>
+        <source>Archived patients</source>
+        <translation>Patients archivés</translation>
+    </message>
+    <message>
+        <source>All patients</source>
+        <translation>Tous les patients</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1204,62 @@ Calibré le %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibration…</translation>
     </message>
+    <message>
+        <source>Archive %1? The record is kept and exported, but the patient leaves the list and gets no new program or session until restored.</source>
+        <translation>Archiver %1 ? Le dossier est conservé et exporté, mais le patient quitte la liste et n’a plus de nouveau programme ni de nouvelle séance jusqu’à sa restauration.</translation>
+    </message>
+    <message>
+        <source>Restore %1 to the patients in care?</source>
+        <translation>Remettre %1 parmi les patients suivis ?</translation>
+    </message>
+    <message>
+        <source>Archive the patient</source>
+        <translation>Archiver le patient</translation>
+    </message>
+    <message>
+        <source>Restore the patient</source>
+        <translation>Restaurer le patient</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore</source>
+        <translation>Res&amp;taurer</translation>
+    </message>
+    <message>
+        <source>&amp;Archive…</source>
+        <translation>&amp;Archiver…</translation>
+    </message>
+    <message>
+        <source>Archived on %1: no new program or session until restored.</source>
+        <translation>Archivé le %1 : aucun nouveau programme ni séance jusqu’à sa restauration.</translation>
+    </message>
+    <message>
+        <source>measured with a tape</source>
+        <translation>mesuré au mètre ruban</translation>
+    </message>
+    <message>
+        <source>read from the calibration recording %1</source>
+        <translation>lu dans l’enregistrement de calibration %1</translation>
+    </message>
+    <message>
+        <source>Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, forearm %5 m).</source>
+        <translation>Corps dans les jeux : %1 (taille %2 m, largeur d’épaules %3 m, bras %4 m, avant-bras %5 m).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (not measured).</source>
+        <translation>Corps dans les jeux : le corps par défaut d’une taille de %1 m (non mesuré).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (neither height nor body measured).</source>
+        <translation>Corps dans les jeux : le corps par défaut d’une taille de %1 m (ni taille ni corps mesurés).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1</source>
+        <translation>Distorsion : %1</translation>
+    </message>
+    <message>
+        <source>Distortion: %1, strength %2, action range %3 m</source>
+        <translation>Distorsion : %1, force %2, portée d’action %3 m</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1106,6 +1310,18 @@ Calibré le %2</translation>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
         <translation>Enregistré : c’est maintenant le programme actif du patient.</translation>
+    </message>
+    <message>
+        <source>&amp;Distortion:</source>
+        <translation>&amp;Distorsion :</translation>
+    </message>
+    <message>
+        <source>&amp;Strength (exponential: no unit; cosine: m):</source>
+        <translation>&amp;Force (exponentielle : sans unité ; cosinus : m) :</translation>
+    </message>
+    <message>
+        <source>&amp;Action range:</source>
+        <translation>Portée d’&amp;action :</translation>
     </message>
 </context>
 <context>

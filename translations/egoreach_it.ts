@@ -151,6 +151,58 @@
         <source>Restoring the database…</source>
         <translation>Ripristino del database in corso…</translation>
     </message>
+    <message>
+        <source>exponential, near the body</source>
+        <translation>esponenziale, vicino al corpo</translation>
+    </message>
+    <message>
+        <source>cosine, near the body</source>
+        <translation>coseno, vicino al corpo</translation>
+    </message>
+    <message>
+        <source>uniform gain</source>
+        <translation>guadagno uniforme</translation>
+    </message>
+    <message>
+        <source>Choose a distortion function.</source>
+        <translation>Scegliete una funzione di distorsione.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1 m.</source>
+        <translation>Tra -%1 e +%1 m.</translation>
+    </message>
+    <message>
+        <source>Between -%1 and +%1.</source>
+        <translation>Tra -%1 e +%1.</translation>
+    </message>
+    <message>
+        <source>Between %1 and %2 m.</source>
+        <translation>Tra %1 e %2 m.</translation>
+    </message>
+    <message>
+        <source>The gain policies adapt a uniform gain: an exponential or cosine distortion takes the fixed policy.</source>
+        <translation>Le politiche di guadagno adattano un guadagno uniforme: una distorsione esponenziale o coseno usa la politica fissa.</translation>
+    </message>
+    <message>
+        <source>An exponential or cosine distortion has no uniform gain: set it to 0 dB.</source>
+        <translation>Una distorsione esponenziale o coseno non ha guadagno uniforme: impostatelo a 0 dB.</translation>
+    </message>
+    <message>
+        <source>A strength of 0 leaves the movement as it is.</source>
+        <translation>Una forza di 0 lascia il movimento com’è.</translation>
+    </message>
+    <message>
+        <source>The cosine strength %1 m is beyond the action range / pi (%2 m): the displayed hand will move backwards while the real hand moves forwards.</source>
+        <translation>La forza coseno %1 m supera il raggio d’azione / pi (%2 m): la mano mostrata andrà all’indietro mentre la mano reale avanza.</translation>
+    </message>
+    <message>
+        <source>The distortion amplifies the movement but the safety limits allow no amplification (highest gain %1).</source>
+        <translation>La distorsione amplifica il movimento ma i limiti di sicurezza non consentono amplificazione (guadagno massimo %1).</translation>
+    </message>
+    <message>
+        <source>The distortion hinders the movement but the safety limits allow no hindrance (lowest gain %1).</source>
+        <translation>La distorsione frena il movimento ma i limiti di sicurezza non consentono frenata (guadagno minimo %1).</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::AdminPage</name>
@@ -871,6 +923,82 @@
         <source>Enter the standing height in metres, more than %1 and less than %2.</source>
         <translation>Inserite l’altezza in piedi in metri, più di %1 e meno di %2.</translation>
     </message>
+    <message>
+        <source>Default body of the height</source>
+        <translation>Corpo predefinito dell’altezza</translation>
+    </message>
+    <message>
+        <source>Measured with a tape</source>
+        <translation>Misurato con il metro</translation>
+    </message>
+    <message>
+        <source>Read from a calibration recording</source>
+        <translation>Letto da una registrazione di calibrazione</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to shoulder joint</source>
+        <translation>metri, da articolazione della spalla ad articolazione della spalla</translation>
+    </message>
+    <message>
+        <source>metres, shoulder joint to elbow</source>
+        <translation>metri, dalla spalla al gomito</translation>
+    </message>
+    <message>
+        <source>metres, elbow to wrist</source>
+        <translation>metri, dal gomito al polso</translation>
+    </message>
+    <message>
+        <source>&amp;Read a recording…</source>
+        <translation>&amp;Leggi una registrazione…</translation>
+    </message>
+    <message>
+        <source>&amp;Body:</source>
+        <translation>&amp;Corpo:</translation>
+    </message>
+    <message>
+        <source>Calibration recording:</source>
+        <translation>Registrazione di calibrazione:</translation>
+    </message>
+    <message>
+        <source>Shoulder &amp;width (m):</source>
+        <translation>&amp;Larghezza spalle (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Upper arm (m):</source>
+        <translation>&amp;Braccio (m):</translation>
+    </message>
+    <message>
+        <source>&amp;Forearm (m):</source>
+        <translation>&amp;Avambraccio (m):</translation>
+    </message>
+    <message>
+        <source>Calibration recording</source>
+        <translation>Registrazione di calibrazione</translation>
+    </message>
+    <message>
+        <source>BVH recordings (*.bvh)</source>
+        <translation>Registrazioni BVH (*.bvh)</translation>
+    </message>
+    <message>
+        <source>No recording read yet.</source>
+        <translation>Nessuna registrazione letta finora.</translation>
+    </message>
+    <message>
+        <source>This recording cannot give the body: %1</source>
+        <translation>Questa registrazione non può dare il corpo: %1</translation>
+    </message>
+    <message>
+        <source>Read the patient&apos;s calibration recording, or choose another body.</source>
+        <translation>Leggete la registrazione di calibrazione del paziente, o scegliete un altro corpo.</translation>
+    </message>
+    <message>
+        <source>A measured body needs the standing height.</source>
+        <translation>Un corpo misurato richiede l’altezza in piedi.</translation>
+    </message>
+    <message>
+        <source>Enter the length in metres, more than %1 and less than %2.</source>
+        <translation>Inserite la lunghezza in metri, più di %1 e meno di %2.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::PatientListModel</name>
@@ -893,6 +1021,10 @@
     <message>
         <source>Last session</source>
         <translation>Ultima seduta</translation>
+    </message>
+    <message>
+        <source>%1 (archived)</source>
+        <translation>%1 (archiviato)</translation>
     </message>
 </context>
 <context>
@@ -920,6 +1052,22 @@
     <message>
         <source>Patients</source>
         <translation>Pazienti</translation>
+    </message>
+    <message>
+        <source>Which patients to list</source>
+        <translation>Quali pazienti elencare</translation>
+    </message>
+    <message>
+        <source>Patients in care</source>
+        <translation>Pazienti in cura</translation>
+    </message>
+    <message>
+        <source>Archived patients</source>
+        <translation>Pazienti archiviati</translation>
+    </message>
+    <message>
+        <source>All patients</source>
+        <translation>Tutti i pazienti</translation>
     </message>
 </context>
 <context>
@@ -1056,6 +1204,62 @@ Calibrato il %2</translation>
         <source>&amp;Calibration…</source>
         <translation>&amp;Calibrazione…</translation>
     </message>
+    <message>
+        <source>Archive %1? The record is kept and exported, but the patient leaves the list and gets no new program or session until restored.</source>
+        <translation>Archiviare %1? La cartella è conservata ed esportata, ma il paziente lascia l’elenco e non riceve nuovi programmi né sedute finché non viene ripristinato.</translation>
+    </message>
+    <message>
+        <source>Restore %1 to the patients in care?</source>
+        <translation>Riportare %1 tra i pazienti in cura?</translation>
+    </message>
+    <message>
+        <source>Archive the patient</source>
+        <translation>Archiviare il paziente</translation>
+    </message>
+    <message>
+        <source>Restore the patient</source>
+        <translation>Ripristinare il paziente</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore</source>
+        <translation>Ripris&amp;tina</translation>
+    </message>
+    <message>
+        <source>&amp;Archive…</source>
+        <translation>&amp;Archivia…</translation>
+    </message>
+    <message>
+        <source>Archived on %1: no new program or session until restored.</source>
+        <translation>Archiviato il %1: nessun nuovo programma né seduta fino al ripristino.</translation>
+    </message>
+    <message>
+        <source>measured with a tape</source>
+        <translation>misurato con il metro</translation>
+    </message>
+    <message>
+        <source>read from the calibration recording %1</source>
+        <translation>letto dalla registrazione di calibrazione %1</translation>
+    </message>
+    <message>
+        <source>Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, forearm %5 m).</source>
+        <translation>Corpo nei giochi: %1 (altezza %2 m, larghezza spalle %3 m, braccio %4 m, avambraccio %5 m).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (not measured).</source>
+        <translation>Corpo nei giochi: il corpo predefinito di un’altezza di %1 m (non misurato).</translation>
+    </message>
+    <message>
+        <source>Body in the games: the default body of a %1 m height (neither height nor body measured).</source>
+        <translation>Corpo nei giochi: il corpo predefinito di un’altezza di %1 m (né altezza né corpo misurati).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1</source>
+        <translation>Distorsione: %1</translation>
+    </message>
+    <message>
+        <source>Distortion: %1, strength %2, action range %3 m</source>
+        <translation>Distorsione: %1, forza %2, raggio d’azione %3 m</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1106,6 +1310,18 @@ Calibrato il %2</translation>
     <message>
         <source>Saved: this is now the patient&apos;s active program.</source>
         <translation>Salvato: ora è il programma attivo del paziente.</translation>
+    </message>
+    <message>
+        <source>&amp;Distortion:</source>
+        <translation>&amp;Distorsione:</translation>
+    </message>
+    <message>
+        <source>&amp;Strength (exponential: no unit; cosine: m):</source>
+        <translation>&amp;Forza (esponenziale: senza unità; coseno: m):</translation>
+    </message>
+    <message>
+        <source>&amp;Action range:</source>
+        <translation>&amp;Raggio d’azione:</translation>
     </message>
 </context>
 <context>

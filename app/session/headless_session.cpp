@@ -17,7 +17,7 @@ class HeadlessMode final : public PlayMode {
 
   Status prepare(const SessionPlan& plan) override {
     auto subject = motion_bvh_ ? games::SimulatedSubject::replay(*motion_bvh_, plan.profile)
-                               : games::SimulatedSubject::synthetic(plan.height_m, plan.profile);
+                               : games::SimulatedSubject::synthetic(plan.body, plan.profile);
     if (!subject)
       return Error{subject.error()};
     subject_ = std::move(subject).value();

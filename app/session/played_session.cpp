@@ -68,11 +68,12 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
   result.report = std::move(report).value();
   result.dropped_frames = sink.value()->dropped_frames();
   if (options.game == "calibration") {
-    // Drillis & Contini's segment ratios for a patient never measured.
+    // The body the session played (measured, or Drillis & Contini's ratios of the height);
+    // the eye height in their proportion of the stature.
     db::CalibrationData body;
-    body.shoulder_width_m = 0.259 * p.height_m;
-    body.left_arm_length_m = body.right_arm_length_m = (0.186 + 0.146) * p.height_m;
-    body.eye_height_m = 0.936 * p.height_m;
+    body.shoulder_width_m = p.body.shoulder_width_m;
+    body.left_arm_length_m = body.right_arm_length_m = p.body.upper_arm_m + p.body.forearm_m;
+    body.eye_height_m = 0.936 * p.body.stature_m;
     auto stored = store_calibration_result(database, who, options.patient_id, result.session_id,
                                            result.report, body);
     if (!stored)

@@ -24,8 +24,16 @@ Result<SessionPlan> plan_session(const db::Database& database, const db::Princip
     plan.profile.handedness =
         p.handedness == "left" ? task::Handedness::kLeft : task::Handedness::kRight;
   }
+  if (Status active = db::require_active_patient(database, patient_id, "start a session"); !active)
+    return Error{active.error()};
   if (p.height_m)
     plan.height_m = static_cast<float>(*p.height_m);
+  if (const auto measured = db::measured_body(p)) {
+    plan.body = *measured;
+    plan.measured_body = true;
+  } else {
+    plan.body = simulation::proportional_body_dimensions(plan.height_m);
+  }
 
   // The gain inputs and the program's policy as the dashboard reads them, so that the gain
   // it announces is the gain played.
@@ -46,6 +54,10 @@ Result<SessionPlan> plan_session(const db::Database& database, const db::Princip
     rx.trials = d.trials_per_session;
     rx.limits = db::program_safety_limits(d);
     rx.policy = db::program_gain_policy(d);
+    auto shape = db::program_distortion(d);
+    if (!shape)
+      return Error{shape.error()};
+    rx.shape = shape.value();
   }
   if (trials)
     rx.trials = *trials;

@@ -1,6 +1,7 @@
 #include "egoreach/db/csv_export.h"
 
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include <QDateTime>
@@ -9,6 +10,7 @@
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patient_record.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/staircase_runs.h"
@@ -87,12 +89,26 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
     return row;
   };
 
+  // Each session with the distortion its program prescribed.
+  auto programs = ProgramRepository(db).list_for_patient(who, patient_id);
+  if (!programs)
+    return make_error(programs.error());
+  std::map<std::int64_t, ProgramData> program_of;
+  for (const Program& p : programs.value())
+    program_of[p.id] = p.data;
+
   CsvExport out;
-  Table s(id_columns({"session_id", "game", "status", "started_at", "ended_at", "program_id"}));
+  Table s(id_columns({"session_id", "game", "status", "started_at", "ended_at", "program_id",
+                      "distortion", "strength", "action_range_m"}));
   for (const Session& x : record.sessions) {
+    const auto program = x.program_id ? program_of.find(*x.program_id) : program_of.end();
+    const bool shaped = program != program_of.end() && program->second.distortion != "uniform";
     s.row(id_values({integer(x.id), x.game, std::string(session_status_name(x.status)),
                      iso_time(x.started_at_ms), x.ended_at_ms ? iso_time(*x.ended_at_ms) : "",
-                     x.program_id ? integer(*x.program_id) : ""}));
+                     x.program_id ? integer(*x.program_id) : "",
+                     program != program_of.end() ? program->second.distortion : "",
+                     shaped ? num(program->second.strength) : "",
+                     shaped ? num(program->second.action_range_m) : ""}));
   }
   out.sessions = s.take();
 
@@ -112,6 +128,17 @@ Result<CsvExport> export_patient_csv(const Database& db, const Principal& who,
   out.trials = t.take();
 
   Table c(id_columns({"kind", "instrument", "scale", "score", "unit", "at", "session_id"}));
+  // The body's dimensions: kind body, instrument how they were taken (tape, calibration).
+  if (const auto body = measured_body(record.patient.data)) {
+    const std::string source = record.patient.data.body_source;
+    const std::string at = iso_time(record.patient.updated_at_ms);
+    for (const auto& [scale, value] :
+         {std::pair{"stature", body->stature_m},
+          std::pair{"shoulder_width", body->shoulder_width_m},
+          std::pair{"upper_arm", body->upper_arm_m}, std::pair{"forearm", body->forearm_m}}) {
+      c.row(id_values({"body", source, scale, num(value), "m", at, ""}));
+    }
+  }
   for (const QuestionnaireResponse& q : record.questionnaires) {
     for (const auto& [scale, score] : q.data.scores) {
       c.row(id_values({"questionnaire", q.data.instrument, scale, num(score), "score",

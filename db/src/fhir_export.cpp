@@ -1,6 +1,7 @@
 #include "egoreach/db/fhir_export.h"
 
 #include <map>
+#include <tuple>
 
 #include <QDateTime>
 #include <QJsonArray>
@@ -120,7 +121,26 @@ Result<std::string> export_patient_fhir(const Database& db, const Principal& who
   if (identified && p.full_name) {
     pat.insert("name", QJsonArray{QJsonObject{{"text", qs(*p.full_name)}}});
   }
+  // An archived record is kept, and exported, but no longer in use.
+  pat.insert("active", !record.patient.archived_at_ms.has_value());
   bundle.add(patient_uuid, pat);
+
+  if (const auto body = measured_body(p)) {
+    const QString at = when(record.patient.updated_at_ms);
+    const QString method = p.body_source == "tape" ? QStringLiteral("measured with a tape")
+                                                   : QStringLiteral("calibration recording");
+    for (const auto& [code, display, value] :
+         {std::tuple{"body-stature", "Standing height", body->stature_m},
+          std::tuple{"body-shoulder-width", "Shoulder width (joint to joint)",
+                     body->shoulder_width_m},
+          std::tuple{"body-upper-arm", "Upper arm length (shoulder to elbow)", body->upper_arm_m},
+          std::tuple{"body-forearm", "Forearm length (elbow to wrist)", body->forearm_m}}) {
+      QJsonObject o = observation(patient_uuid, local_code(code, display), at);
+      o.insert("valueQuantity", quantity(value, "m", "m"));
+      o.insert("method", QJsonObject{{"text", method}});
+      bundle.add(uuid_for(key + "/" + code), o);
+    }
+  }
 
   // Per-session means of the metrics only the trial list has.
   struct Sums {

@@ -19,7 +19,8 @@ bool one_of(const std::string& v, std::initializer_list<const char*> allowed) {
 
 constexpr const char* kColumns =
     "id, pseudonym, full_name, birth_year, sex, handedness, affected_side, height_m, notes, "
-    "created_at_ms, updated_at_ms";
+    "body_source, body_calibration_file, shoulder_width_m, upper_arm_m, forearm_m, "
+    "created_at_ms, updated_at_ms, archived_at_ms";
 
 Patient read_patient(const QSqlQuery& r) {
   Patient p;
@@ -33,8 +34,14 @@ Patient read_patient(const QSqlQuery& r) {
   p.data.affected_side = detail::str(r.value(6).toString());
   p.data.height_m = detail::opt_real(r.value(7));
   p.data.notes = detail::str(r.value(8).toString());
-  p.created_at_ms = r.value(9).toLongLong();
-  p.updated_at_ms = r.value(10).toLongLong();
+  p.data.body_source = detail::str(r.value(9).toString());
+  p.data.body_calibration_file = detail::opt_text(r.value(10));
+  p.data.shoulder_width_m = detail::opt_real(r.value(11));
+  p.data.upper_arm_m = detail::opt_real(r.value(12));
+  p.data.forearm_m = detail::opt_real(r.value(13));
+  p.created_at_ms = r.value(14).toLongLong();
+  p.updated_at_ms = r.value(15).toLongLong();
+  p.archived_at_ms = detail::opt_int(r.value(16));
   return p;
 }
 
@@ -46,7 +53,59 @@ std::vector<QVariant> data_binds(const PatientData& d) {
           detail::qs(d.handedness),
           detail::qs(d.affected_side),
           detail::opt(d.height_m),
-          detail::qs(d.notes)};
+          detail::qs(d.notes),
+          detail::qs(d.body_source),
+          detail::opt(d.body_calibration_file),
+          detail::opt(d.shoulder_width_m),
+          detail::opt(d.upper_arm_m),
+          detail::opt(d.forearm_m)};
+}
+
+std::string describe(const std::string& pseudonym, std::int64_t id) {
+  return "patient '" + pseudonym + "' (id " + std::to_string(id) + ")";
+}
+
+}  // namespace
+
+std::optional<simulation::BodyDimensions> measured_body(const PatientData& d) {
+  if (d.body_source == "none" || !d.height_m || !d.shoulder_width_m || !d.upper_arm_m ||
+      !d.forearm_m)
+    return std::nullopt;
+  return simulation::BodyDimensions{*d.height_m, *d.shoulder_width_m, *d.upper_arm_m, *d.forearm_m};
+}
+
+namespace {
+
+Status validate_body(const PatientData& d, const std::string& who) {
+  const bool any_length = d.shoulder_width_m || d.upper_arm_m || d.forearm_m;
+  if (d.body_source == "none") {
+    if (any_length || d.body_calibration_file) {
+      return make_error(who +
+                        "field body_source 'none' with body dimensions: say where they come "
+                        "from (tape or calibration)");
+    }
+    return {};
+  }
+  if (d.body_source != "tape" && d.body_source != "calibration") {
+    return make_error(who + "field body_source '" + d.body_source +
+                      "' is not none, tape or calibration");
+  }
+  if (d.body_source == "calibration" &&
+      (!d.body_calibration_file || d.body_calibration_file->empty())) {
+    return make_error(who + "field body_calibration_file is empty for a calibration body");
+  }
+  if (d.body_source == "tape" && d.body_calibration_file) {
+    return make_error(who + "field body_calibration_file is set for a body measured by tape");
+  }
+  for (const auto& [name, value] :
+       {std::pair{"height_m", d.height_m}, std::pair{"shoulder_width_m", d.shoulder_width_m},
+        std::pair{"upper_arm_m", d.upper_arm_m}, std::pair{"forearm_m", d.forearm_m}}) {
+    if (!value)
+      return make_error(who + "field " + name + " is missing from the body's dimensions");
+  }
+  if (Status s = simulation::check_body_dimensions(*measured_body(d)); !s)
+    return make_error(who + s.error());
+  return {};
 }
 
 }  // namespace
@@ -74,6 +133,28 @@ Status validate_patient(const PatientData& d) {
   if (d.height_m && !(std::isfinite(*d.height_m) && *d.height_m > 0.5 && *d.height_m < 2.5)) {
     return make_error(who + "field height_m must be between 0.5 and 2.5 metres");
   }
+  return validate_body(d, who);
+}
+
+Status require_active_patient(const Database& db, std::int64_t patient_id,
+                              std::string_view action) {
+  const std::string where = "table patients: " + std::string(action);
+  auto version = db.schema_version();
+  if (!version)
+    return make_error(version.error());
+  const bool archivable = version.value() >= kPatientRecordVersion;
+  auto q = detail::run(db,
+                       archivable ? "SELECT pseudonym, archived_at_ms FROM patients WHERE id = ?"
+                                  : "SELECT pseudonym, NULL FROM patients WHERE id = ?",
+                       {QVariant(static_cast<qlonglong>(patient_id))}, where);
+  if (!q)
+    return make_error(q.error());
+  if (!q.value().next())
+    return make_error(where + ": no patient " + std::to_string(patient_id));
+  if (!q.value().value(1).isNull()) {
+    return make_error(describe(detail::str(q.value().value(0).toString()), patient_id) +
+                      " is archived: restore the patient to " + std::string(action));
+  }
   return {};
 }
 
@@ -100,7 +181,9 @@ Result<std::int64_t> PatientRepository::create(const Principal& who, const Patie
   auto id = detail::insert_returning_id(
       db_,
       "INSERT INTO patients (pseudonym, full_name, birth_year, sex, handedness, affected_side, "
-      "height_m, notes, created_at_ms, updated_at_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+      "height_m, notes, body_source, body_calibration_file, shoulder_width_m, upper_arm_m, "
+      "forearm_m, created_at_ms, updated_at_ms) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
       binds, "table patients: create");
   if (!id)
     return make_error(id.error());
@@ -130,7 +213,9 @@ Status PatientRepository::update(const Principal& who, std::int64_t patient_id,
   auto q = detail::run(db_,
                        "UPDATE patients SET pseudonym = ?, full_name = ?, birth_year = ?, sex = ?, "
                        "handedness = ?, affected_side = ?, height_m = ?, notes = ?, "
-                       "updated_at_ms = ? WHERE id = ? RETURNING id",
+                       "body_source = ?, body_calibration_file = ?, shoulder_width_m = ?, "
+                       "upper_arm_m = ?, forearm_m = ?, updated_at_ms = ? WHERE id = ? "
+                       "RETURNING id",
                        binds, "table patients: update");
   if (!q)
     return make_error(q.error());
@@ -159,16 +244,23 @@ Result<Patient> PatientRepository::get(const Principal& who, std::int64_t patien
   return read_patient(q.value());
 }
 
-Result<std::vector<PatientSummary>> PatientRepository::list(const Principal& who) const {
+Result<std::vector<PatientSummary>> PatientRepository::list(const Principal& who,
+                                                            PatientListScope scope) const {
   if (Status s = require_staff(who, "list patients"); !s)
     return make_error(s.error());
+  const char* filter = scope == PatientListScope::kActive ? "WHERE p.archived_at_ms IS NULL "
+                       : scope == PatientListScope::kArchived
+                           ? "WHERE p.archived_at_ms IS NOT NULL "
+                           : "";
   // Aggregating sessions first keeps this one pass over an index (SPEC section 9:
   // the list opens in under 200 ms with 10,000 patients).
   auto q = detail::run(db_,
-                       "SELECT p.id, p.pseudonym, p.affected_side, COALESCE(s.n, 0), s.last_ms "
-                       "FROM patients p LEFT JOIN (SELECT patient_id, COUNT(*) AS n, "
-                       "MAX(started_at_ms) AS last_ms FROM sessions GROUP BY patient_id) s "
-                       "ON s.patient_id = p.id ORDER BY p.pseudonym",
+                       std::string("SELECT p.id, p.pseudonym, p.affected_side, COALESCE(s.n, 0), "
+                                   "s.last_ms, p.archived_at_ms FROM patients p LEFT JOIN "
+                                   "(SELECT patient_id, COUNT(*) AS n, MAX(started_at_ms) AS "
+                                   "last_ms FROM sessions GROUP BY patient_id) s ON s.patient_id "
+                                   "= p.id ") +
+                           filter + "ORDER BY p.pseudonym",
                        {}, "table patients: list");
   if (!q)
     return make_error(q.error());
@@ -181,11 +273,49 @@ Result<std::vector<PatientSummary>> PatientRepository::list(const Principal& who
     s.affected_side = detail::str(r.value(2).toString());
     s.session_count = r.value(3).toLongLong();
     s.last_session_ms = detail::opt_int(r.value(4));
+    s.archived = !r.value(5).isNull();
     out.push_back(std::move(s));
   }
   if (Status read = detail::rows_read(db_, q.value(), "table patients: list"); !read)
     return make_error(read.error());
   return out;
+}
+
+Status PatientRepository::set_archived(const Principal& who, std::int64_t patient_id,
+                                       bool archived) {
+  const char* action = archived ? "archive a patient" : "restore a patient";
+  if (Status s = require_staff(who, action); !s)
+    return s;
+  const std::string where = std::string("table patients: ") + (archived ? "archive" : "restore");
+  auto tx = detail::WriteTransaction::begin(db_, where);
+  if (!tx)
+    return make_error(tx.error());
+  auto current = detail::run(db_, "SELECT pseudonym, archived_at_ms FROM patients WHERE id = ?",
+                             {QVariant(static_cast<qlonglong>(patient_id))}, where);
+  if (!current)
+    return make_error(current.error());
+  if (!current.value().next())
+    return make_error(where + ": no patient " + std::to_string(patient_id));
+  const std::string name = describe(detail::str(current.value().value(0).toString()), patient_id);
+  const bool was_archived = !current.value().value(1).isNull();
+  current.value().finish();
+  if (was_archived == archived)
+    return make_error(name + (archived ? " is already archived" : " is not archived"));
+  const qlonglong now = detail::now_ms();
+  auto q =
+      detail::run(db_, "UPDATE patients SET archived_at_ms = ?, updated_at_ms = ? WHERE id = ?",
+                  {archived ? QVariant(now) : detail::null_int(), QVariant(now),
+                   QVariant(static_cast<qlonglong>(patient_id))},
+                  where);
+  if (!q)
+    return make_error(q.error());
+  AuditLog audit(db_);
+  if (Status s = audit.append(who, archived ? "archive" : "restore", "patients", patient_id,
+                              patient_id, name);
+      !s) {
+    return s;
+  }
+  return tx.value().commit();
 }
 
 }  // namespace egoreach::db

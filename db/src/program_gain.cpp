@@ -27,6 +27,19 @@ calibration::SafetyLimits program_safety_limits(const ProgramData& program) {
   return limits;
 }
 
+Result<std::optional<Distortion>> program_distortion(const ProgramData& program) {
+  if (Status valid = validate_program(program); !valid)
+    return Error{valid.error()};
+  if (program.distortion == "uniform")
+    return std::optional<Distortion>();
+  auto shape = program.distortion == "cosine"
+                   ? Distortion::cosine(program.strength, program.action_range_m)
+                   : Distortion::exponential(program.strength, program.action_range_m);
+  if (!shape)
+    return Error{"program '" + program.name + "': " + shape.error()};
+  return std::optional<Distortion>(shape.value());
+}
+
 Result<calibration::GainInputs> load_gain_inputs(const Database& db, const Principal& who,
                                                  std::int64_t patient_id) {
   calibration::GainInputs inputs;

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "egoreach/core/distortion/distortion.h"
 #include "egoreach/db/audit_log.h"
+#include "egoreach/db/patients.h"
 #include "sql.h"
 
 namespace egoreach::db {
@@ -11,7 +13,7 @@ namespace {
 
 constexpr const char* kColumns =
     "id, patient_id, name, games, sessions_per_week, trials_per_session, gain_policy, gain_db, "
-    "min_gain_db, max_gain_db, active, created_at_ms";
+    "min_gain_db, max_gain_db, active, created_at_ms, distortion, strength, action_range_m";
 
 std::string join_games(const std::vector<std::string>& games) {
   std::string out;
@@ -49,8 +51,46 @@ Program read_program(const QSqlQuery& r) {
   p.data.max_gain_db = r.value(9).toDouble();
   p.data.active = r.value(10).toLongLong() != 0;
   p.created_at_ms = r.value(11).toLongLong();
+  p.data.distortion = detail::str(r.value(12).toString());
+  p.data.strength = r.value(13).toDouble();
+  p.data.action_range_m = r.value(14).toDouble();
   return p;
 }
+
+Status validate_distortion(const ProgramData& d, const std::string& where) {
+  if (d.distortion == "uniform") {
+    if (d.strength != 0.0 || d.action_range_m != 0.0)
+      return make_error(where + "fields strength and action_range_m must be 0 for a uniform gain");
+    return {};
+  }
+  if (d.distortion != "exponential" && d.distortion != "cosine") {
+    return make_error(where + "field distortion '" + d.distortion +
+                      "' is not uniform, exponential or cosine");
+  }
+  const double max_strength =
+      d.distortion == "cosine" ? kMaxAbsCosineStrengthM : kMaxAbsExponentialStrength;
+  if (!std::isfinite(d.strength) || std::abs(d.strength) > max_strength) {
+    const std::string bound = d.distortion == "cosine" ? "1 m" : "10";
+    return make_error(where + "field strength must lie within -" + bound + ".." + bound +
+                      " for the " + d.distortion + " distortion");
+  }
+  if (!std::isfinite(d.action_range_m) || d.action_range_m < kMinActionRangeM ||
+      d.action_range_m > kMaxActionRangeM) {
+    return make_error(where + "field action_range_m must lie within 0.01..2 m");
+  }
+  if (d.gain_policy != "fixed") {
+    return make_error(where + "field gain_policy '" + d.gain_policy +
+                      "' adapts a uniform gain: the " + d.distortion +
+                      " distortion takes the fixed policy");
+  }
+  if (d.gain_db != 0.0) {
+    return make_error(where + "field gain_db must be 0 with the " + d.distortion +
+                      " distortion (it has no uniform gain)");
+  }
+  return {};
+}
+
+}  // namespace
 
 Status validate_program(const ProgramData& d) {
   const std::string where = "program '" + d.name + "': ";
@@ -77,10 +117,8 @@ Status validate_program(const ProgramData& d) {
       d.min_gain_db > d.gain_db || d.gain_db > d.max_gain_db) {
     return make_error(where + "gain_db must lie within the safety limits min_gain_db..max_gain_db");
   }
-  return {};
+  return validate_distortion(d, where);
 }
-
-}  // namespace
 
 Result<std::int64_t> ProgramRepository::create(const Principal& who, const ProgramData& data) {
   if (Status s = require_staff(who, "create a prescription"); !s)
@@ -90,6 +128,8 @@ Result<std::int64_t> ProgramRepository::create(const Principal& who, const Progr
   auto tx = detail::WriteTransaction::begin(db_, "table programs: create");
   if (!tx)
     return make_error(tx.error());
+  if (Status s = require_active_patient(db_, data.patient_id, "prescribe a program"); !s)
+    return make_error(s.error());
   if (data.active) {
     auto off =
         detail::run(db_, "UPDATE programs SET active = 0 WHERE patient_id = ? AND active = 1",
@@ -100,13 +140,14 @@ Result<std::int64_t> ProgramRepository::create(const Principal& who, const Progr
   auto id = detail::insert_returning_id(
       db_,
       "INSERT INTO programs (patient_id, name, games, sessions_per_week, trials_per_session, "
-      "gain_policy, gain_db, min_gain_db, max_gain_db, active, created_at_ms) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+      "gain_policy, gain_db, min_gain_db, max_gain_db, active, created_at_ms, distortion, "
+      "strength, action_range_m) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
       {QVariant(static_cast<qlonglong>(data.patient_id)), detail::qs(data.name),
        detail::qs(join_games(data.games)), QVariant(data.sessions_per_week),
        QVariant(data.trials_per_session), detail::qs(data.gain_policy), QVariant(data.gain_db),
        QVariant(data.min_gain_db), QVariant(data.max_gain_db), QVariant(data.active ? 1 : 0),
-       QVariant(static_cast<qlonglong>(detail::now_ms()))},
+       QVariant(static_cast<qlonglong>(detail::now_ms())), detail::qs(data.distortion),
+       QVariant(data.strength), QVariant(data.action_range_m)},
       "table programs: create");
   if (!id)
     return make_error(id.error());
@@ -114,7 +155,8 @@ Result<std::int64_t> ProgramRepository::create(const Principal& who, const Progr
   if (Status s = audit.append(who, "insert", "programs", id.value(), data.patient_id,
                               "program '" + data.name + "' gain " + std::to_string(data.gain_db) +
                                   " dB in [" + std::to_string(data.min_gain_db) + ", " +
-                                  std::to_string(data.max_gain_db) + "]");
+                                  std::to_string(data.max_gain_db) + "], " + data.distortion +
+                                  " distortion");
       !s) {
     return make_error(s.error());
   }
@@ -138,6 +180,10 @@ Status ProgramRepository::set_active(const Principal& who, std::int64_t program_
     return make_error("table programs: no program " + std::to_string(program_id));
   const std::int64_t patient = q.value().value(0).toLongLong();
   q.value().finish();
+  if (active) {
+    if (Status s = require_active_patient(db_, patient, "activate a program"); !s)
+      return s;
+  }
   AuditLog audit(db_);
   if (Status s = audit.append(who, "update", "programs", program_id, patient,
                               active ? "activated" : "deactivated");

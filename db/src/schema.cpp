@@ -243,6 +243,33 @@ const std::vector<Migration>& migrations() {
        false,
        nullptr,
        &add_row_checksums},
+      // Patients are archived, never deleted (archived_at_ms, NULL while active), and carry
+      // the body's dimensions (metres; body_source says whether a therapist measured them
+      // or a calibration recording gave them, all NULL with 'none'). Programs choose the
+      // distortion function: 'uniform' (the gain policy's gain everywhere, as before),
+      // 'exponential' (strength dimensionless) or 'cosine' (strength metres), both over an
+      // action range; bounds as core/distortion/distortion.h and
+      // core/simulation/body_dimensions.h.
+      {8,
+       {
+           "ALTER TABLE patients ADD COLUMN archived_at_ms {INT}",
+           "ALTER TABLE patients ADD COLUMN body_source {TEXT} NOT NULL DEFAULT 'none' "
+           "CHECK (body_source IN ('none', 'tape', 'calibration'))",
+           "ALTER TABLE patients ADD COLUMN body_calibration_file {TEXT}",
+           "ALTER TABLE patients ADD COLUMN shoulder_width_m {REAL} "
+           "CHECK (shoulder_width_m IS NULL OR (shoulder_width_m > 0.15 AND shoulder_width_m < "
+           "0.7))",
+           "ALTER TABLE patients ADD COLUMN upper_arm_m {REAL} "
+           "CHECK (upper_arm_m IS NULL OR (upper_arm_m > 0.1 AND upper_arm_m < 0.55))",
+           "ALTER TABLE patients ADD COLUMN forearm_m {REAL} "
+           "CHECK (forearm_m IS NULL OR (forearm_m > 0.08 AND forearm_m < 0.45))",
+           "ALTER TABLE programs ADD COLUMN distortion {TEXT} NOT NULL DEFAULT 'uniform' "
+           "CHECK (distortion IN ('uniform', 'exponential', 'cosine'))",
+           "ALTER TABLE programs ADD COLUMN strength {REAL} NOT NULL DEFAULT 0 "
+           "CHECK (strength >= -10 AND strength <= 10)",
+           "ALTER TABLE programs ADD COLUMN action_range_m {REAL} NOT NULL DEFAULT 0 "
+           "CHECK (action_range_m >= 0 AND action_range_m <= 2)",
+       }},
   };
   return list;
 }

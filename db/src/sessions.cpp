@@ -1,6 +1,7 @@
 #include "egoreach/db/sessions.h"
 
 #include "egoreach/db/audit_log.h"
+#include "egoreach/db/patients.h"
 #include "sql.h"
 #include "stored_checksums.h"
 
@@ -94,13 +95,8 @@ Result<RunningSession> SessionRepository::start(const Principal& who, std::int64
   auto tx = detail::WriteTransaction::begin(db_, where);
   if (!tx)
     return make_error(tx.error());
-  auto patient = detail::run(db_, "SELECT 1 FROM patients WHERE id = ?",
-                             {QVariant(static_cast<qlonglong>(patient_id))}, where);
-  if (!patient)
-    return make_error(patient.error());
-  if (!patient.value().next())
-    return make_error(where + ": no patient " + std::to_string(patient_id));
-  patient.value().finish();
+  if (Status s = require_active_patient(db_, patient_id, "start a session"); !s)
+    return make_error(s.error());
   if (program_id) {
     auto prog = detail::run(db_, "SELECT patient_id, games FROM programs WHERE id = ?",
                             {QVariant(static_cast<qlonglong>(*program_id))}, where);

@@ -3,7 +3,10 @@
 // parameters, and the gain: the policy, its inputs (calibrated JNDs, earlier sessions) and
 // the safety limits that always hold. Gains in dB (signed), JNDs |gamma| in dB.
 
+#include <optional>
+
 #include "egoreach/core/calibration/gain_policy.h"
+#include "egoreach/core/distortion/distortion.h"
 #include "framework/game_parameters.h"
 
 namespace egoreach::games {
@@ -14,6 +17,9 @@ struct Prescription {
   calibration::GainPolicy policy = calibration::FixedGainPolicy{};
   calibration::SafetyLimits limits;
   calibration::GainInputs gain_inputs;
+  // A range-limited distortion (exponential or cosine) played instead of the policy's
+  // uniform gain, except by a procedure that sets its own stimulus (the calibration).
+  std::optional<Distortion> shape;
   double max_trial_s = 60.0;  // a trial the game has not ended by then is a broken game
 };
 

@@ -95,7 +95,8 @@ Result<SessionReport> SessionRunner::run(const Prescription& prescription, task:
     const std::optional<double> stimulus = game_.stimulus_gain_db();
     const double gain_db =
         stimulus ? clamp_to_limits(*stimulus, prescription.limits) : report.gain.gain_db;
-    pipeline.set_distortion(Distortion::linear_gain(gain_db));
+    pipeline.set_distortion(!stimulus && prescription.shape ? *prescription.shape
+                                                            : Distortion::linear_gain(gain_db));
     const Result<double> start = clock_.next_frame_s();
     if (!start)
       return Error{"session: " + start.error()};

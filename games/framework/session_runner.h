@@ -2,7 +2,8 @@
 // The session runner: one session of one game, frame by frame on an injected clock.
 // At the start it asks the gain policy for the session's gain (decide_session_gain with the
 // therapist's safety limits). Each trial runs at that gain, or, for a procedure that sets
-// its own stimulus (the calibration), at the stimulus clamped to the safety limits. Every
+// its own stimulus (the calibration), at the stimulus clamped to the safety limits; a
+// prescribed exponential or cosine shape replaces the uniform gain outside procedures. Every
 // frame: the input observes the scene and gives the tracked pose; the motion pipeline
 // distorts it at the trial's gain; the displayed body and the hand's self-contact are
 // computed; the game updates; the sink receives the frame. Each finished trial gets its

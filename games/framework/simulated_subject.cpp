@@ -10,8 +10,15 @@ Result<std::unique_ptr<SimulatedSubject>> SimulatedSubject::synthetic(
   if (!(height_m > 0.5f && height_m < 2.5f))
     return make_error("simulated patient: height " + std::to_string(height_m) +
                       " m is outside [0.5, 2.5] m");
+  return synthetic(simulation::proportional_body_dimensions(height_m), profile);
+}
+
+Result<std::unique_ptr<SimulatedSubject>> SimulatedSubject::synthetic(
+    const simulation::BodyDimensions& body_dimensions, const simulation::PatientProfile& profile) {
+  if (Status s = simulation::check_body_dimensions(body_dimensions); !s)
+    return make_error("simulated patient: " + s.error());
   std::unique_ptr<SimulatedSubject> s(new SimulatedSubject());
-  s->skeleton_ = simulation::make_default_humanoid(height_m);
+  s->skeleton_ = simulation::make_humanoid(body_dimensions);
   s->seated_pose_ = simulation::make_seated_pose(s->skeleton_);
   auto body = build_body_from_proportions(s->skeleton_, s->seated_pose_);
   if (!body)

@@ -10,6 +10,7 @@
 #include "egoreach/core/body/body_model.h"
 #include "egoreach/core/motion/bvh.h"
 #include "egoreach/core/result.h"
+#include "egoreach/core/simulation/body_dimensions.h"
 #include "egoreach/core/simulation/patient_profile.h"
 #include "egoreach/core/simulation/simulated_patient.h"
 #include "egoreach/core/skeleton/pose.h"
@@ -22,6 +23,9 @@ class SimulatedSubject {
   // The synthetic patient on the default humanoid of this standing height, seated.
   static Result<std::unique_ptr<SimulatedSubject>> synthetic(
       float height_m, const simulation::PatientProfile& profile);
+  // The synthetic patient on the humanoid of these measured dimensions.
+  static Result<std::unique_ptr<SimulatedSubject>> synthetic(
+      const simulation::BodyDimensions& body, const simulation::PatientProfile& profile);
   // A BVH recording replayed as the tracked motion; the body is built from its first frame.
   // Errors name the file (and line) or the missing joints.
   static Result<std::unique_ptr<SimulatedSubject>> replay(

@@ -56,3 +56,5 @@ elseif(TARGET egoreach_simxr)
     EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
   add_dependencies(test_play_modes egoreach_simxr)
 endif()
+egoreach_add_test(test_session_plan SOURCES test_session_plan.cpp
+  LIBRARIES egoreach::db egoreach::session egoreach_db_test_support LABEL app)

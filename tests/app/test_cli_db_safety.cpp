@@ -23,6 +23,7 @@
 #include <QTemporaryDir>
 
 #include "db_test_support.h"
+#include "egoreach/db/schema.h"
 
 using namespace egoreach::db::testing;
 namespace fs = std::filesystem;
@@ -190,7 +191,8 @@ void TestCliDbSafety::restore_from_an_empty_or_foreign_file_changes_nothing() {
   const Run r = cli({"db", "restore", "--from", backup, "--db", q(clinic)});
   QVERIFY2(r.code == 0, qPrintable(r.err));
   QVERIFY2(r.out.contains(QStringLiteral("now 6 patients, 18 sessions, 360 trials (schema "
-                                         "version 7)")),
+                                         "version %1)")
+                              .arg(egoreach::db::latest_schema_version())),
            qPrintable(r.out));
   QVERIFY2(r.out.contains(QStringLiteral("replaced ") + before), qPrintable(r.out));
   QCOMPARE(counts_of(clinic), QStringLiteral("6 patients, 18 sessions, 360 trials"));

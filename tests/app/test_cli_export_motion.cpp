@@ -214,9 +214,13 @@ void TestCliExportMotion::older_schema_is_exported_unmigrated() {
     auto db = db::Database::open(db::DatabaseLocation::sqlite(old_db.toStdString()), v4);
     QVERIFY(db.ok());
     const db::Principal op = db::Principal::local_operator();
-    db::PatientData p;
-    p.pseudonym = "OLD";
-    const auto patient = db::PatientRepository(db.value()).create(op, p).value();
+    // The patient row as version 4 stored it.
+    QSqlQuery insert(db.value().connection());
+    QVERIFY(insert.exec(QStringLiteral("INSERT INTO patients (pseudonym, created_at_ms, "
+                                       "updated_at_ms) VALUES ('OLD', 1, 1) RETURNING id")) &&
+            insert.next());
+    const std::int64_t patient = insert.value(0).toLongLong();
+    insert.finish();
     auto session = db::SessionRepository(db.value()).start(op, patient, std::nullopt, "g", 0);
     db::TrialRecord t;
     t.session_id = session.value().id;

@@ -102,6 +102,17 @@ PatientData patient_named(const std::string& pseudonym) {
   return d;
 }
 
+std::int64_t insert_old_patient(const Database& db, const std::string& pseudonym) {
+  QSqlQuery q(db.connection());
+  q.prepare(
+      QStringLiteral("INSERT INTO patients (pseudonym, created_at_ms, updated_at_ms) "
+                     "VALUES (?, 1, 1) RETURNING id"));
+  q.addBindValue(QString::fromStdString(pseudonym));
+  if (!q.exec() || !q.next())
+    qFatal("old patient row: %s", qPrintable(q.lastError().text()));
+  return q.value(0).toLongLong();
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream out;

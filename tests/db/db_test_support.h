@@ -45,6 +45,9 @@ class ScratchDatabase {
 
 // A patient with only a pseudonym.
 PatientData patient_named(const std::string& pseudonym);
+// A patient row as every schema version stores it (pseudonym and times only), for a
+// database opened at an older version than the repositories write.
+std::int64_t insert_old_patient(const Database& db, const std::string& pseudonym);
 
 // Reads a whole file; empty when missing.
 std::string read_file(const std::string& path);

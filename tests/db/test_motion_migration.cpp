@@ -129,8 +129,7 @@ std::vector<std::int64_t> old_database(const DatabaseLocation& location,
   auto db = Database::open(location, v4);
   if (!db.ok())
     qFatal("%s", db.error().c_str());
-  const std::int64_t p =
-      PatientRepository(db.value()).create(therapist(), patient_named("OLD")).value();
+  const std::int64_t p = insert_old_patient(db.value(), "OLD");
   auto session = SessionRepository(db.value()).start(therapist(), p, std::nullopt, "g", 1000);
   std::vector<std::int64_t> ids;
   for (std::size_t i = 0; i < blobs.size(); ++i) {

@@ -4,6 +4,9 @@
 // its process is marked interrupted by the next open with its trials intact.
 #include <QtTest>
 
+#include <cmath>
+#include <functional>
+
 #include <QSqlError>
 #include <QSqlQuery>
 
@@ -30,6 +33,12 @@ class TestRepositories : public QObject {
  private slots:
   void patients_round_trip_data() { backends(); }
   void patients_round_trip();
+  void patients_are_archived_never_deleted_data() { backends(); }
+  void patients_are_archived_never_deleted();
+  void patient_body_round_trips_and_bad_body_stores_nothing_data() { backends(); }
+  void patient_body_round_trips_and_bad_body_stores_nothing();
+  void program_distortion_round_trips_and_bad_shape_stores_nothing_data() { backends(); }
+  void program_distortion_round_trips_and_bad_shape_stores_nothing();
   void programs_keep_one_active_and_check_limits_data() { backends(); }
   void programs_keep_one_active_and_check_limits();
   void trials_commit_list_and_progress_data() { backends(); }
@@ -147,6 +156,218 @@ void TestRepositories::patients_round_trip() {
   QCOMPARE(patients.list(therapist()).value().size(), std::size_t{2});
 }
 
+void TestRepositories::patients_are_archived_never_deleted() {
+  OPEN_SCRATCH(db);
+  PatientRepository patients(db);
+  const std::int64_t kept = patients.create(therapist(), patient_named("P-KEPT")).value();
+  const std::int64_t p = patients.create(therapist(), patient_named("P-LEAVES")).value();
+  ProgramRepository programs(db);
+  const std::int64_t prog = programs.create(therapist(), program(p, 2.0)).value();
+  SessionRepository sessions(db);
+  auto s = sessions.start(therapist(), p, prog, "reach-targets", 1000);
+  QVERIFY2(s.ok(), s.ok() ? "" : s.error().c_str());
+  QVERIFY(sessions.finish(therapist(), s.value(), SessionStatus::kCompleted, 2000).ok());
+
+  // A kiosk archives nothing, not even its own patient.
+  Status refused = patients.set_archived(kiosk(p), p, true);
+  QVERIFY(!refused.ok());
+  QVERIFY(!patients.get(therapist(), p).value().archived_at_ms.has_value());
+
+  QVERIFY(patients.set_archived(therapist(), p, true).ok());
+  const Patient archived = patients.get(therapist(), p).value();
+  QVERIFY(archived.archived_at_ms.has_value());
+  QCOMPARE(archived.data.pseudonym, std::string("P-LEAVES"));
+  // Hidden from the default list, shown by the archived and the complete ones.
+  auto active = patients.list(therapist());
+  QCOMPARE(active.value().size(), std::size_t{1});
+  QCOMPARE(active.value()[0].id, kept);
+  auto only_archived = patients.list(therapist(), PatientListScope::kArchived).value();
+  QCOMPARE(only_archived.size(), std::size_t{1});
+  QCOMPARE(only_archived[0].id, p);
+  QVERIFY(only_archived[0].archived);
+  QCOMPARE(only_archived[0].session_count, std::int64_t{1});
+  QCOMPARE(patients.list(therapist(), PatientListScope::kAll).value().size(), std::size_t{2});
+  // Every row kept: the program and the session are still there.
+  QCOMPARE(programs.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+  QCOMPARE(sessions.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+  // No new program, session, or program activation; the errors name the patient.
+  auto no_program = programs.create(therapist(), program(p, 1.0));
+  QVERIFY(!no_program.ok());
+  QVERIFY2(no_program.error().find("'P-LEAVES'") != std::string::npos &&
+               no_program.error().find("archived") != std::string::npos,
+           no_program.error().c_str());
+  QCOMPARE(programs.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+  QVERIFY(programs.set_active(therapist(), prog, false).ok());
+  Status no_activation = programs.set_active(therapist(), prog, true);
+  QVERIFY(!no_activation.ok());
+  QVERIFY(no_activation.error().find("'P-LEAVES'") != std::string::npos);
+  QVERIFY(!programs.get(therapist(), prog).value().data.active);
+  auto no_session = sessions.start(therapist(), p, std::nullopt, "reach-targets", 3000);
+  QVERIFY(!no_session.ok());
+  QVERIFY2(no_session.error().find("'P-LEAVES'") != std::string::npos, no_session.error().c_str());
+  QVERIFY(!sessions.start(kiosk(p), p, std::nullopt, "reach-targets", 3000).ok());
+  QCOMPARE(sessions.list_for_patient(therapist(), p).value().size(), std::size_t{1});
+  // Archiving twice, or restoring an active patient, is an error that says so.
+  Status twice = patients.set_archived(therapist(), p, true);
+  QVERIFY(!twice.ok() && twice.error().find("already archived") != std::string::npos);
+  Status not_archived = patients.set_archived(therapist(), kept, false);
+  QVERIFY(!not_archived.ok() && not_archived.error().find("not archived") != std::string::npos);
+  QVERIFY(!patients.set_archived(therapist(), 999, true).ok());
+
+  // Restored: listed again, and prescribed again.
+  QVERIFY(patients.set_archived(therapist(), p, false).ok());
+  QVERIFY(!patients.get(therapist(), p).value().archived_at_ms.has_value());
+  QCOMPARE(patients.list(therapist()).value().size(), std::size_t{2});
+  QVERIFY(programs.create(therapist(), program(p, 1.0)).ok());
+  QVERIFY(sessions.start(therapist(), p, std::nullopt, "reach-targets", 4000).ok());
+
+  // The audit log records both, by whom, for that patient.
+  Principal admin = therapist();
+  admin.role = Role::kAdministrator;
+  auto audit = AuditLog(db).list(admin, p);
+  QVERIFY2(audit.ok(), audit.ok() ? "" : audit.error().c_str());
+  int archives = 0, restores = 0;
+  for (const AuditEntry& e : audit.value()) {
+    if (e.table_name == "patients" && e.action == "archive")
+      ++archives;
+    if (e.table_name == "patients" && e.action == "restore")
+      ++restores;
+  }
+  QCOMPARE(archives, 1);
+  QCOMPARE(restores, 1);
+}
+
+void TestRepositories::patient_body_round_trips_and_bad_body_stores_nothing() {
+  OPEN_SCRATCH(db);
+  PatientRepository patients(db);
+  PatientData d = patient_named("P-TAPE");
+  d.height_m = 1.58;
+  d.body_source = "tape";
+  d.shoulder_width_m = 0.365;
+  d.upper_arm_m = 0.295;
+  d.forearm_m = 0.2375;
+  const std::int64_t id = patients.create(therapist(), d).value();
+  const PatientData back = patients.get(therapist(), id).value().data;
+  QCOMPARE(back.body_source, std::string("tape"));
+  QVERIFY(!back.body_calibration_file.has_value());
+  const auto body = measured_body(back);
+  QVERIFY(body.has_value());
+  QCOMPARE(body->stature_m, 1.58);
+  QCOMPARE(body->shoulder_width_m, 0.365);
+  QCOMPARE(body->upper_arm_m, 0.295);
+  QCOMPARE(body->forearm_m, 0.2375);
+  // A body from a calibration recording keeps the file's name.
+  PatientData cal = d;
+  cal.pseudonym = "P-CAL";
+  cal.body_source = "calibration";
+  cal.body_calibration_file = "calibration pose.bvh";
+  const std::int64_t cal_id = patients.create(therapist(), cal).value();
+  QCOMPARE(patients.get(therapist(), cal_id).value().data.body_calibration_file.value(),
+           std::string("calibration pose.bvh"));
+  // Back to the default body: the lengths go.
+  PatientData none = d;
+  none.body_source = "none";
+  none.shoulder_width_m.reset();
+  none.upper_arm_m.reset();
+  none.forearm_m.reset();
+  QVERIFY(patients.update(therapist(), id, none).ok());
+  QVERIFY(!measured_body(patients.get(therapist(), id).value().data).has_value());
+  QVERIFY(patients.update(therapist(), id, d).ok());
+
+  // Every bad body is refused naming its field, on create and on update, nothing stored.
+  struct Bad {
+    const char* field;
+    std::function<void(PatientData&)> spoil;
+  };
+  const std::vector<Bad> bad{
+      {"shoulder_width_m", [](PatientData& x) { x.shoulder_width_m = 0.9; }},
+      {"shoulder_width_m", [](PatientData& x) { x.shoulder_width_m = 0.15; }},
+      {"upper_arm_m", [](PatientData& x) { x.upper_arm_m = 0.05; }},
+      {"upper_arm_m", [](PatientData& x) { x.upper_arm_m = std::nan(""); }},
+      {"forearm_m", [](PatientData& x) { x.forearm_m = 0.6; }},
+      {"forearm_m", [](PatientData& x) { x.forearm_m.reset(); }},
+      {"height_m", [](PatientData& x) { x.height_m.reset(); }},
+      {"body_source", [](PatientData& x) { x.body_source = "guess"; }},
+      {"body_source", [](PatientData& x) { x.body_source = "none"; }},  // lengths without a source
+      {"body_calibration_file", [](PatientData& x) { x.body_source = "calibration"; }},
+      {"body_calibration_file", [](PatientData& x) { x.body_calibration_file = "x.bvh"; }},
+  };
+  for (const Bad& b : bad) {
+    PatientData x = d;
+    x.pseudonym = "P-BAD";
+    b.spoil(x);
+    auto created = patients.create(therapist(), x);
+    QVERIFY(!created.ok());
+    QVERIFY2(created.error().find(b.field) != std::string::npos, created.error().c_str());
+    x.pseudonym = "P-TAPE";
+    Status updated = patients.update(therapist(), id, x);
+    QVERIFY(!updated.ok());
+    QVERIFY2(updated.error().find(b.field) != std::string::npos, updated.error().c_str());
+  }
+  QCOMPARE(patients.list(therapist(), PatientListScope::kAll).value().size(), std::size_t{2});
+  const auto kept = measured_body(patients.get(therapist(), id).value().data);
+  QVERIFY(kept.has_value());
+  QCOMPARE(kept->shoulder_width_m, 0.365);
+  QCOMPARE(kept->forearm_m, 0.2375);
+}
+
+void TestRepositories::program_distortion_round_trips_and_bad_shape_stores_nothing() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  ProgramRepository programs(db);
+  // Older programs and a plain gain read back as the uniform distortion.
+  const std::int64_t uniform = programs.create(therapist(), program(p, 2.0)).value();
+  QCOMPARE(programs.get(therapist(), uniform).value().data.distortion, std::string("uniform"));
+  ProgramData cosine = program(p, 0.0);
+  cosine.gain_policy = "fixed";
+  cosine.distortion = "cosine";
+  cosine.strength = 0.0625;
+  cosine.action_range_m = 0.375;
+  const std::int64_t c = programs.create(therapist(), cosine).value();
+  const ProgramData back = programs.get(therapist(), c).value().data;
+  QCOMPARE(back.distortion, std::string("cosine"));
+  QCOMPARE(back.strength, 0.0625);
+  QCOMPARE(back.action_range_m, 0.375);
+  ProgramData exponential = cosine;
+  exponential.distortion = "exponential";
+  exponential.strength = -1.5;
+  const std::int64_t e = programs.create(therapist(), exponential).value();
+  QCOMPARE(programs.get(therapist(), e).value().data.strength, -1.5);
+
+  struct Bad {
+    const char* field;
+    std::function<void(ProgramData&)> spoil;
+  };
+  const std::vector<Bad> bad{
+      {"distortion", [](ProgramData& x) { x.distortion = "quadratic"; }},
+      {"strength", [](ProgramData& x) { x.strength = 1.5; }},  // cosine: at most 1 m
+      {"strength",
+       [](ProgramData& x) {
+         x.distortion = "exponential";
+         x.strength = 10.5;
+       }},
+      {"strength", [](ProgramData& x) { x.strength = std::nan(""); }},
+      {"action_range_m", [](ProgramData& x) { x.action_range_m = 0.005; }},
+      {"action_range_m", [](ProgramData& x) { x.action_range_m = 2.5; }},
+      {"gain_policy", [](ProgramData& x) { x.gain_policy = "progressive"; }},
+      {"gain_db",
+       [](ProgramData& x) {
+         x.gain_db = 1.0;
+         x.max_gain_db = 6.0;
+       }},
+      {"strength and action_range_m", [](ProgramData& x) { x.distortion = "uniform"; }},
+  };
+  for (const Bad& b : bad) {
+    ProgramData x = cosine;
+    b.spoil(x);
+    auto r = programs.create(therapist(), x);
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error().find(b.field) != std::string::npos, r.error().c_str());
+  }
+  QCOMPARE(programs.list_for_patient(therapist(), p).value().size(), std::size_t{3});
+  QCOMPARE(programs.active_for_patient(therapist(), p).value()->id, e);
+}
+
 void TestRepositories::programs_keep_one_active_and_check_limits() {
   OPEN_SCRATCH(db);
   const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
@@ -260,7 +481,7 @@ void TestRepositories::trial_details_migrate_round_trip_and_refuse_bad_json() {
     auto old = Database::open(scratch.location(), v3);
     QVERIFY2(old.ok(), old.ok() ? "" : old.error().c_str());
     QCOMPARE(old.value().schema_version().value(), 3);
-    p = PatientRepository(old.value()).create(therapist(), patient_named("OLD")).value();
+    p = insert_old_patient(old.value(), "OLD");
     auto s = SessionRepository(old.value()).start(therapist(), p, std::nullopt, "g", 1000);
     QVERIFY(s.ok());
     old_session = s.value().id;
@@ -403,7 +624,7 @@ void TestRepositories::censored_jnds_migrate_and_round_trip() {
     v4.target_version = 4;
     auto old = Database::open(scratch.location(), v4);
     QVERIFY2(old.ok(), old.ok() ? "" : old.error().c_str());
-    p = PatientRepository(old.value()).create(therapist(), patient_named("OLD")).value();
+    p = insert_old_patient(old.value(), "OLD");
     QSqlQuery q(old.value().connection());
     QVERIFY(q.prepare(QStringLiteral(
         "INSERT INTO calibrations (patient_id, created_at_ms, shoulder_width_m, "

@@ -291,8 +291,7 @@ void TestRestore::an_older_backup_is_migrated_into_a_new_file() {
     v4.target_version = 4;
     auto db = Database::open(DatabaseLocation::sqlite(backup), v4);
     QVERIFY(db.ok());
-    const std::int64_t p =
-        PatientRepository(db.value()).create(therapist(), patient_named("OLD")).value();
+    const std::int64_t p = insert_old_patient(db.value(), "OLD");
     auto s = SessionRepository(db.value()).start(therapist(), p, std::nullopt, "g", 10).value();
     QSqlQuery q(db.value().connection());
     QVERIFY(q.exec(QStringLiteral("INSERT INTO trials (session_id, trial_index, started_at_ms, "

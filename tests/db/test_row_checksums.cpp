@@ -136,7 +136,7 @@ void TestRowChecksums::commit_writes_the_checksums_of_what_is_stored() {
   auto opened = Database::open(scratch.location());
   QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
   const Database& db = opened.value();
-  QCOMPARE(db.schema_version().value(), kRowChecksumVersion);
+  QCOMPARE(db.schema_version().value(), latest_schema_version());
   const auto ids = seed_clinic(db, 2, 3);
   QCOMPARE(ids.size(), std::size_t{6});
   // A trial without details or motion: both checksums stay NULL.
@@ -180,7 +180,7 @@ void TestRowChecksums::migration_7_computes_checksums_of_existing_rows() {
     auto old = Database::open(scratch.location(), v4);
     QVERIFY2(old.ok(), old.ok() ? "" : old.error().c_str());
     const Database& db = old.value();
-    const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("OLD")).value();
+    const std::int64_t p = insert_old_patient(db, "OLD");
     auto s = SessionRepository(db).start(therapist(), p, std::nullopt, "g", 1000).value();
     // Rows as version 4 stored them: no checksum columns yet. Binary data with every byte
     // value, details with non-ASCII text, one trial without details.

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -14,7 +15,10 @@
 
 #include "db_test_support.h"
 #include "egoreach/db/database.h"
+#include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
 #include "egoreach/db/schema.h"
+#include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
 
 using namespace egoreach;
@@ -29,6 +33,7 @@ class TestSchema : public QObject {
   void every_connection_has_the_clinical_pragmas();
   void tables_are_strict_and_foreign_keys_enforced();
   void migrates_from_every_earlier_version_keeping_data();
+  void a_populated_version_7_database_keeps_every_row();
   void newer_version_is_refused_untouched();
   void corrupt_file_is_refused_untouched();
   void truncated_file_is_refused_untouched();
@@ -68,7 +73,7 @@ void TestSchema::new_file_gets_latest_version_and_owner_only_permissions() {
   auto db = Database::open(DatabaseLocation::sqlite(path));
   QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
   QCOMPARE(db.value().schema_version().value(), latest_schema_version());
-  QCOMPARE(latest_schema_version(), 7);
+  QCOMPARE(latest_schema_version(), 8);
   struct stat st {};
   QCOMPARE(::stat(path.c_str(), &st), 0);
   QCOMPARE(static_cast<int>(st.st_mode & 0777), 0600);
@@ -215,6 +220,97 @@ void TestSchema::migrates_from_every_earlier_version_keeping_data() {
                3.25);
     }
   }
+}
+
+// Every table's row count, by table name.
+std::map<QString, qlonglong> row_counts(const Database& db) {
+  std::map<QString, qlonglong> out;
+  QSqlQuery tables(db.connection());
+  tables.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table'"));
+  while (tables.next()) {
+    const QString name = tables.value(0).toString();
+    out[name] = scalar(db, QStringLiteral("SELECT COUNT(*) FROM \"%1\"").arg(name)).toLongLong();
+  }
+  return out;
+}
+
+void TestSchema::a_populated_version_7_database_keeps_every_row() {
+  QTemporaryDir dir;
+  const std::string path = temp_path(dir, "v7.sqlite");
+  std::map<QString, qlonglong> before;
+  std::int64_t trial_id = 0;
+  {
+    OpenOptions v7;
+    v7.target_version = 7;
+    auto db = Database::open(DatabaseLocation::sqlite(path), v7);
+    QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+    QSqlQuery q(db.value().connection());
+    // Rows as version 7 stored them: two patients (one with every field), their programs,
+    // a session with a trial (details, checksums and motion written by the repository).
+    QVERIFY2(q.exec(QStringLiteral(
+                 "INSERT INTO patients (pseudonym, full_name, birth_year, sex, handedness, "
+                 "affected_side, height_m, notes, created_at_ms, updated_at_ms) VALUES "
+                 "('P-7', 'Ann Example', 1948, 'female', 'right', 'left', 1.615, 'n', 5, 6), "
+                 "('P-8', NULL, NULL, 'unknown', 'unknown', 'none', NULL, '', 7, 8)")),
+             qPrintable(q.lastError().text()));
+    QVERIFY2(q.exec(QStringLiteral(
+                 "INSERT INTO programs (patient_id, name, games, sessions_per_week, "
+                 "trials_per_session, gain_policy, gain_db, min_gain_db, max_gain_db, active, "
+                 "created_at_ms) VALUES (1, 'old', 'reaching,self-touch', 3, 40, 'progressive', "
+                 "1.5, -3, 6, 1, 9), (2, 'fixed', 'reaching', 2, 20, 'fixed', 0, 0, 0, 0, 10)")),
+             qPrintable(q.lastError().text()));
+    QVERIFY2(q.exec(QStringLiteral("INSERT INTO sessions (patient_id, program_id, game, "
+                                   "started_by, started_at_ms, status) VALUES (1, 1, "
+                                   "'reaching', 'x', 100, 'active')")),
+             qPrintable(q.lastError().text()));
+    TrialRecord t;
+    t.session_id = 1;
+    t.gain_db = 1.5;
+    t.details_json = R"({"note": "kept"})";
+    auto trial = TrialRepository(db.value()).commit(therapist(), t);
+    QVERIFY2(trial.ok(), trial.ok() ? "" : trial.error().c_str());
+    trial_id = trial.value();
+    QVERIFY(q.exec(QStringLiteral(
+        "UPDATE sessions SET status = 'completed', ended_at_ms = 200 WHERE id = 1")));
+    before = row_counts(db.value());
+  }
+  auto db = Database::open(DatabaseLocation::sqlite(path));
+  QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+  QCOMPARE(db.value().schema_version().value(), latest_schema_version());
+  // Every row of every table is still there; the audit log is untouched by the migration.
+  const std::map<QString, qlonglong> after = row_counts(db.value());
+  for (const auto& [table, count] : before) {
+    QVERIFY2(after.count(table) == 1, qPrintable(table));
+    QCOMPARE(after.at(table), count);
+  }
+  QCOMPARE(before.at(QStringLiteral("patients")), qlonglong{2});
+  // The old patients read back whole, active, with the default body.
+  PatientRepository patients(db.value());
+  const Patient p = patients.get(therapist(), 1).value();
+  QCOMPARE(p.data.full_name.value(), std::string("Ann Example"));
+  QCOMPARE(p.data.birth_year.value(), 1948);
+  QCOMPARE(p.data.affected_side, std::string("left"));
+  QCOMPARE(p.data.height_m.value(), 1.615);
+  QCOMPARE(p.created_at_ms, std::int64_t{5});
+  QCOMPARE(p.updated_at_ms, std::int64_t{6});
+  QVERIFY(!p.archived_at_ms.has_value());
+  QCOMPARE(p.data.body_source, std::string("none"));
+  QVERIFY(!measured_body(p.data).has_value());
+  QCOMPARE(patients.list(therapist()).value().size(), std::size_t{2});
+  // The old programs are uniform gains, exactly as prescribed.
+  const Program old = ProgramRepository(db.value()).get(therapist(), 1).value();
+  QCOMPARE(old.data.distortion, std::string("uniform"));
+  QCOMPARE(old.data.strength, 0.0);
+  QCOMPARE(old.data.gain_policy, std::string("progressive"));
+  QCOMPARE(old.data.gain_db, 1.5);
+  QCOMPARE(old.data.games, (std::vector<std::string>{"reaching", "self-touch"}));
+  QVERIFY(!ProgramRepository(db.value()).get(therapist(), 2).value().data.active);
+  // The trial and its checksummed details are intact.
+  auto trials = TrialRepository(db.value()).list_for_session(therapist(), 1);
+  QVERIFY2(trials.ok(), trials.ok() ? "" : trials.error().c_str());
+  QCOMPARE(trials.value().size(), std::size_t{1});
+  QCOMPARE(trials.value()[0].id, trial_id);
+  QCOMPARE(trials.value()[0].record.details_json.value(), std::string(R"({"note": "kept"})"));
 }
 
 void TestSchema::newer_version_is_refused_untouched() {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <QComboBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QTableView>
 #include <QtTest>
@@ -159,6 +161,139 @@ class TestUiPatients : public QObject {
     stored = db::PatientRepository(clinic.database()).get(clinic.therapist, *form.patient_id());
     QCOMPARE(*stored.value().data.height_m, 0.51);
     QVERIFY(!stored.value().data.birth_year);
+  }
+
+  void every_invalid_body_dimension_is_refused_next_to_it_and_nothing_is_stored() {
+    TestClinic clinic;
+    const DashboardContext context = clinic.context(clinic.therapist);
+    const std::size_t before = patient_count(clinic);
+    struct Case {
+      const char* field;
+      QString height, shoulders, upper_arm, forearm;
+    };
+    const QString h = QStringLiteral("1.64"), sw = QStringLiteral("0.38"),
+                  ua = QStringLiteral("0.30"), fa = QStringLiteral("0.24");
+    const std::vector<Case> cases = {
+        {"height", QString(), sw, ua, fa},  // a measured body needs its height
+        {"shoulder_width", h, QString(), ua, fa},
+        {"shoulder_width", h, QStringLiteral("wide"), ua, fa},
+        {"shoulder_width", h, QStringLiteral("0.15"), ua, fa},  // bounds excluded
+        {"shoulder_width", h, QStringLiteral("38"), ua, fa},    // centimetres
+        {"upper_arm", h, sw, QStringLiteral("0.1"), fa},
+        {"upper_arm", h, sw, QStringLiteral("0.55"), fa},
+        {"upper_arm", h, sw, QStringLiteral("nan"), fa},
+        {"forearm", h, sw, ua, QStringLiteral("0.08")},
+        {"forearm", h, sw, ua, QStringLiteral("0.45")},
+        {"forearm", h, sw, ua, QStringLiteral("-0.2")},
+    };
+    for (const Case& c : cases) {
+      PatientForm form(context, std::nullopt);
+      form.pseudonym_field()->setText(QStringLiteral("NEW-BODY"));
+      form.body_source_field()->setCurrentIndex(
+          form.body_source_field()->findData(QStringLiteral("tape")));
+      form.height_field()->setText(c.height);
+      form.shoulder_width_field()->setText(c.shoulders);
+      form.upper_arm_field()->setText(c.upper_arm);
+      form.forearm_field()->setText(c.forearm);
+      QVERIFY2(!form.save(), c.field);
+      QVERIFY2(!form.errors().message(QString::fromLatin1(c.field)).isEmpty(), c.field);
+      for (const char* other : {"height", "shoulder_width", "upper_arm", "forearm"}) {
+        if (std::string(other) != c.field)
+          QVERIFY2(form.errors().message(QString::fromLatin1(other)).isEmpty(), other);
+      }
+      QCOMPARE(patient_count(clinic), before);
+    }
+    // A calibration body without a recording read is refused next to the recording.
+    PatientForm form(context, std::nullopt);
+    form.pseudonym_field()->setText(QStringLiteral("NEW-BODY"));
+    form.body_source_field()->setCurrentIndex(
+        form.body_source_field()->findData(QStringLiteral("calibration")));
+    QVERIFY(!form.save());
+    QVERIFY(!form.errors().message(QStringLiteral("body_calibration_file")).isEmpty());
+    // A file that is no recording: refused under its field, naming the file and line.
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("pose.bvh"));
+    QFile file(bad);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("HIERARCHY\nROOT Hips\n{\n  OOPS\n");
+    file.close();
+    QVERIFY(!form.read_calibration(bad));
+    const QString message = form.errors().message(QStringLiteral("body_calibration_file"));
+    QVERIFY2(message.contains(QStringLiteral("pose.bvh:")), qPrintable(message));
+    QVERIFY(!form.save());
+    QCOMPARE(patient_count(clinic), before);
+  }
+
+  void a_measured_body_is_stored_shown_and_edited() {
+    TestClinic clinic;
+    const DashboardContext context = clinic.context(clinic.therapist);
+    PatientForm form(context, clinic.patient_id);
+    form.body_source_field()->setCurrentIndex(
+        form.body_source_field()->findData(QStringLiteral("tape")));
+    form.height_field()->setText(QStringLiteral("1.64"));
+    form.shoulder_width_field()->setText(QStringLiteral("0.375"));
+    form.upper_arm_field()->setText(QStringLiteral("0.305"));
+    form.forearm_field()->setText(QStringLiteral("0.245"));
+    QVERIFY(form.save());
+    const db::PatientData d = db::PatientRepository(clinic.database())
+                                  .get(clinic.therapist, clinic.patient_id)
+                                  .value()
+                                  .data;
+    QCOMPARE(d.body_source, std::string("tape"));
+    QCOMPARE(*d.shoulder_width_m, 0.375);
+    QCOMPARE(*d.upper_arm_m, 0.305);
+    QCOMPARE(*d.forearm_m, 0.245);
+    PatientPage page(context);
+    page.show_patient(clinic.patient_id);
+    QVERIFY2(page.body_text().contains(QStringLiteral("measured with a tape")) &&
+                 page.body_text().contains(QStringLiteral("0.375")),
+             qPrintable(page.body_text()));
+    // Back to the default body: the lengths are dropped, and the page says so.
+    PatientForm edit(context, clinic.patient_id);
+    QCOMPARE(edit.shoulder_width_field()->text(), QStringLiteral("0.375"));
+    edit.body_source_field()->setCurrentIndex(
+        edit.body_source_field()->findData(QStringLiteral("none")));
+    QVERIFY(edit.save());
+    QVERIFY(!db::measured_body(db::PatientRepository(clinic.database())
+                                   .get(clinic.therapist, clinic.patient_id)
+                                   .value()
+                                   .data));
+    page.show_patient(clinic.patient_id);
+    QVERIFY2(page.body_text().contains(QStringLiteral("default body of a 1.64 m")),
+             qPrintable(page.body_text()));
+  }
+
+  void archiving_hides_the_patient_until_restored() {
+    TestClinic clinic;
+    const DashboardContext context = clinic.context(clinic.therapist);
+    PatientListPage list(context);
+    QCOMPARE(list.table()->model()->rowCount(), 1);
+    PatientPage page(context);
+    page.show_patient(clinic.patient_id);
+    QVERIFY(!page.archived());
+    QVERIFY(page.toggle_archived(false));
+    QVERIFY(page.archived());
+    list.reload();
+    QCOMPARE(list.table()->model()->rowCount(), 0);
+    list.set_scope(db::PatientListScope::kArchived);
+    QCOMPARE(list.table()->model()->rowCount(), 1);
+    QVERIFY(
+        list.table()->model()->index(0, 0).data().toString().contains(QStringLiteral("PT-0001")));
+    // Still readable, and its record unchanged.
+    QVERIFY(db::PatientRepository(clinic.database()).get(clinic.therapist, clinic.patient_id));
+    QVERIFY(page.toggle_archived(false));  // restore
+    QVERIFY(!page.archived());
+    list.set_scope(db::PatientListScope::kActive);
+    QCOMPARE(list.table()->model()->rowCount(), 1);
+    // A kiosk archives nothing: the page shows the refusal, the patient stays in care.
+    const DashboardContext kiosk = clinic.context(clinic.kiosk);
+    PatientPage kiosk_page(kiosk);
+    kiosk_page.show_patient(clinic.patient_id);
+    QVERIFY(!kiosk_page.toggle_archived(false));
+    QVERIFY(!db::PatientRepository(clinic.database())
+                 .get(clinic.therapist, clinic.patient_id)
+                 .value()
+                 .archived_at_ms);
   }
 
   void overview_shows_the_jnd_and_the_gain_the_policy_chooses() {

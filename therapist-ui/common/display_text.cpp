@@ -69,6 +69,14 @@ QString policy_text(const std::string& code) {
   return tr("fixed gain");
 }
 
+QString distortion_text(const std::string& code) {
+  if (code == "exponential")
+    return tr("exponential, near the body");
+  if (code == "cosine")
+    return tr("cosine, near the body");
+  return tr("uniform gain");
+}
+
 QString role_text(const std::string& code) {
   if (code == "administrator")
     return tr("administrator");

@@ -22,7 +22,9 @@ QString side_text(const std::string& code);        // left, right, both, none
 QString handedness_text(const std::string& code);  // left, right, ambidextrous, unknown
 QString sex_text(const std::string& code);         // female, male, other, unknown
 QString policy_text(const std::string& code);      // fixed, below_jnd, progressive
-QString role_text(const std::string& code);        // administrator, therapist, patient_kiosk
-QString status_text(const std::string& code);      // active, completed, aborted, interrupted
+// A program's distortion function: uniform, exponential, cosine.
+QString distortion_text(const std::string& code);
+QString role_text(const std::string& code);    // administrator, therapist, patient_kiosk
+QString status_text(const std::string& code);  // active, completed, aborted, interrupted
 
 }  // namespace egoreach::ui

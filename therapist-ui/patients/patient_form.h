@@ -1,6 +1,9 @@
 #pragma once
 // Creating or editing a patient: every field is checked where it is typed (the message
-// shows under the field), and nothing is stored while any field is refused.
+// shows under the field), and nothing is stored while any field is refused. The body's
+// dimensions are typed from a tape measure, or read from a recording of the patient in
+// the calibration pose (a BVH file: the form stores the dimensions and the file's name,
+// never a path to read again).
 
 #include <cstdint>
 #include <optional>
@@ -35,10 +38,19 @@ class PatientForm : public QDialog {
   QLineEdit* birth_year_field() const { return birth_year_; }
   QLineEdit* height_field() const { return height_; }
   QLineEdit* full_name_field() const { return full_name_; }
+  QComboBox* body_source_field() const { return body_source_; }
+  QLineEdit* shoulder_width_field() const { return shoulder_width_; }
+  QLineEdit* upper_arm_field() const { return upper_arm_; }
+  QLineEdit* forearm_field() const { return forearm_; }
+  // Reads a calibration recording into the body fields (and the height); false, with the
+  // reason under the calibration file's field, when the file is refused.
+  bool read_calibration(const QString& path);
 
  private:
   std::optional<db::PatientData> collect();
   void load(const db::PatientData& data);
+  void collect_body(db::PatientData& d);
+  void show_body_source();
 
   const DashboardContext& context_;
   std::optional<std::int64_t> patient_id_;
@@ -50,6 +62,12 @@ class PatientForm : public QDialog {
   QComboBox* handedness_ = nullptr;
   QComboBox* affected_side_ = nullptr;
   QLineEdit* height_ = nullptr;
+  QComboBox* body_source_ = nullptr;
+  QLineEdit* shoulder_width_ = nullptr;
+  QLineEdit* upper_arm_ = nullptr;
+  QLineEdit* forearm_ = nullptr;
+  QLabel* calibration_file_ = nullptr;
+  QString calibration_name_;  // the file name of the recording the body was read from
   QPlainTextEdit* notes_ = nullptr;
   QLabel* problem_ = nullptr;
 };

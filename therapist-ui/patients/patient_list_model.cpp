@@ -27,7 +27,7 @@ QVariant PatientListModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::DisplayRole) {
     switch (index.column()) {
       case kPseudonym:
-        return qs(p.pseudonym);
+        return p.archived ? tr("%1 (archived)").arg(qs(p.pseudonym)) : qs(p.pseudonym);
       case kAffectedSide:
         return side_text(p.affected_side);
       case kSessions:

@@ -1,5 +1,6 @@
 #include "patients/patient_list_page.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -25,11 +26,18 @@ PatientListPage::PatientListPage(const DashboardContext& context, QWidget* paren
   search_->setAccessibleName(tr("Search patients by pseudonym"));
   search_->setClearButtonEnabled(true);
   search_label->setBuddy(search_);
+  scope_ = new QComboBox;
+  scope_->setObjectName(QStringLiteral("patient_scope"));
+  scope_->setAccessibleName(tr("Which patients to list"));
+  scope_->addItem(tr("Patients in care"), static_cast<int>(db::PatientListScope::kActive));
+  scope_->addItem(tr("Archived patients"), static_cast<int>(db::PatientListScope::kArchived));
+  scope_->addItem(tr("All patients"), static_cast<int>(db::PatientListScope::kAll));
   auto* new_button = new QPushButton(tr("&New patient…"));
   new_button->setObjectName(QStringLiteral("new_patient"));
   auto* open_button = new QPushButton(tr("&Open"));
   bar->addWidget(search_label);
   bar->addWidget(search_, 1);
+  bar->addWidget(scope_);
   bar->addWidget(open_button);
   bar->addWidget(new_button);
   layout->addLayout(bar);
@@ -61,6 +69,7 @@ PatientListPage::PatientListPage(const DashboardContext& context, QWidget* paren
   layout->addWidget(problem_);
 
   connect(search_, &QLineEdit::textChanged, filter_, &PatientFilterModel::set_search);
+  connect(scope_, &QComboBox::currentIndexChanged, this, &PatientListPage::reload);
   connect(table_, &QTableView::activated, this, &PatientListPage::open_current);
   connect(open_button, &QPushButton::clicked, this, &PatientListPage::open_current);
   connect(new_button, &QPushButton::clicked, this, &PatientListPage::new_patient_requested);
@@ -68,7 +77,8 @@ PatientListPage::PatientListPage(const DashboardContext& context, QWidget* paren
 }
 
 void PatientListPage::reload() {
-  auto patients = db::PatientRepository(*context_.database).list(context_.principal);
+  const auto scope = static_cast<db::PatientListScope>(scope_->currentData().toInt());
+  auto patients = db::PatientRepository(*context_.database).list(context_.principal, scope);
   if (!patients) {
     problem_->setText(qs(patients.error()));
     model_->set_patients({});
@@ -80,6 +90,10 @@ void PatientListPage::reload() {
 
 void PatientListPage::set_search(const QString& text) {
   search_->setText(text);
+}
+
+void PatientListPage::set_scope(db::PatientListScope scope) {
+  scope_->setCurrentIndex(std::max(0, scope_->findData(static_cast<int>(scope))));
 }
 
 void PatientListPage::open_current() {

@@ -1,12 +1,15 @@
 #pragma once
-// The first screen: every patient, searchable by pseudonym and sortable by any column.
+// The first screen: the patients in care (or the archived ones, or all), searchable by
+// pseudonym and sortable by any column.
 
 #include <cstdint>
 
 #include <QWidget>
 
 #include "common/dashboard_context.h"
+#include "egoreach/db/patients.h"
 
+class QComboBox;
 class QLineEdit;
 class QTableView;
 class QLabel;
@@ -24,6 +27,9 @@ class PatientListPage : public QWidget {
 
   void reload();
   void set_search(const QString& text);
+  // Which patients the list shows: kActive (the default), kArchived or kAll.
+  void set_scope(db::PatientListScope scope);
+  QComboBox* scope_field() const { return scope_; }
   QTableView* table() const { return table_; }
   PatientFilterModel* filter() const { return filter_; }
 
@@ -36,6 +42,7 @@ class PatientListPage : public QWidget {
 
   const DashboardContext& context_;
   QLineEdit* search_ = nullptr;
+  QComboBox* scope_ = nullptr;
   QTableView* table_ = nullptr;
   QLabel* problem_ = nullptr;
   PatientListModel* model_ = nullptr;

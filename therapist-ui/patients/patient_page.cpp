@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QTableView>
@@ -99,9 +100,15 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   head->addWidget(calibration);
   head->addWidget(program);
   head->addWidget(progress);
+  archive_ = new QPushButton;
+  archive_->setObjectName(QStringLiteral("archive_patient"));
+  head->addWidget(archive_);
   layout->addLayout(head);
   details_ = wrapping_label();
   layout->addWidget(details_);
+  body_ = wrapping_label();
+  body_->setObjectName(QStringLiteral("patient_body"));
+  layout->addWidget(body_);
 
   auto* columns = new QHBoxLayout;
   program_ = wrapping_label();
@@ -143,6 +150,7 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
           [this] { emit calibration_requested(patient_id_); });
   connect(program, &QPushButton::clicked, this, [this] { emit program_requested(patient_id_); });
   connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
+  connect(archive_, &QPushButton::clicked, this, [this] { toggle_archived(); });
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());
   });
@@ -154,6 +162,33 @@ QString PatientPage::next_gain_text() const {
 
 QString PatientPage::jnd_text() const {
   return jnd_->text();
+}
+
+QString PatientPage::body_text() const {
+  return body_->text();
+}
+
+bool PatientPage::toggle_archived(bool confirm) {
+  const bool archive = !archived_;
+  if (confirm) {
+    const QString question =
+        archive ? tr("Archive %1? The record is kept and exported, but the patient leaves the "
+                     "list and gets no new program or session until restored.")
+                      .arg(title_->text())
+                : tr("Restore %1 to the patients in care?").arg(title_->text());
+    if (QMessageBox::question(this, archive ? tr("Archive the patient") : tr("Restore the patient"),
+                              question) != QMessageBox::Yes)
+      return false;
+  }
+  if (Status s = db::PatientRepository(*context_.database)
+                     .set_archived(context_.principal, patient_id_, archive);
+      !s) {
+    problem_->setText(qs(s.error()));
+    return false;
+  }
+  show_patient(patient_id_);
+  emit archive_changed(patient_id_);
+  return true;
 }
 
 void PatientPage::show_patient(std::int64_t patient_id) {
@@ -169,6 +204,11 @@ void PatientPage::show_patient(std::int64_t patient_id) {
   }
   const db::PatientData& p = patient.value().data;
   title_->setText(qs(p.pseudonym));
+  archived_ = patient.value().archived_at_ms.has_value();
+  archive_->setText(archived_ ? tr("Res&tore") : tr("&Archive…"));
+  if (archived_)
+    problem_->setText(tr("Archived on %1: no new program or session until restored.")
+                          .arg(date_text(*patient.value().archived_at_ms)));
   QStringList facts;
   if (p.birth_year)
     facts << tr("born %1").arg(*p.birth_year);
@@ -177,6 +217,25 @@ void PatientPage::show_patient(std::int64_t patient_id) {
   if (p.height_m)
     facts << tr("height %1 m").arg(QLocale().toString(*p.height_m, 'f', 2));
   details_->setText(facts.join(QStringLiteral(" · ")));
+  if (const auto body = db::measured_body(p)) {
+    const QString how = p.body_source == "tape"
+                            ? tr("measured with a tape")
+                            : tr("read from the calibration recording %1")
+                                  .arg(qs(p.body_calibration_file.value_or("")));
+    body_->setText(tr("Body in the games: %1 (height %2 m, shoulder width %3 m, upper arm %4 m, "
+                      "forearm %5 m).")
+                       .arg(how, QLocale().toString(body->stature_m, 'f', 2),
+                            QLocale().toString(body->shoulder_width_m, 'f', 3),
+                            QLocale().toString(body->upper_arm_m, 'f', 3),
+                            QLocale().toString(body->forearm_m, 'f', 3)));
+  } else if (p.height_m) {
+    body_->setText(tr("Body in the games: the default body of a %1 m height (not measured).")
+                       .arg(QLocale().toString(*p.height_m, 'f', 2)));
+  } else {
+    body_->setText(tr("Body in the games: the default body of a %1 m height (neither height nor "
+                      "body measured).")
+                       .arg(QLocale().toString(1.70, 'f', 2)));
+  }
 
   auto program = db::ProgramRepository(database).active_for_patient(who, patient_id);
   std::optional<db::ProgramData> active;
@@ -191,7 +250,14 @@ void PatientPage::show_patient(std::int64_t patient_id) {
                           .arg(active->sessions_per_week)
                           .arg(active->trials_per_session)
                           .arg(policy_text(active->gain_policy), gain_text(active->min_gain_db),
-                               gain_text(active->max_gain_db)));
+                               gain_text(active->max_gain_db)) +
+                      QLatin1Char('\n') +
+                      (active->distortion == "uniform"
+                           ? tr("Distortion: %1").arg(distortion_text(active->distortion))
+                           : tr("Distortion: %1, strength %2, action range %3 m")
+                                 .arg(distortion_text(active->distortion),
+                                      QLocale().toString(active->strength, 'f', 3),
+                                      QLocale().toString(active->action_range_m, 'f', 2))));
   } else {
     program_->setText(tr("No program prescribed."));
   }

@@ -1,7 +1,8 @@
 #pragma once
 // A patient's overview: who they are, the active program, the current detection
 // threshold (JND) of each sign, the next session's gain with the policy's reasons, and the
-// last sessions (one activation opens a session's page).
+// last sessions (one activation opens a session's page); the body the games use (measured
+// or the default of the height); archiving the patient, or restoring an archived one.
 
 #include <cstdint>
 
@@ -10,6 +11,7 @@
 #include "common/dashboard_context.h"
 
 class QLabel;
+class QPushButton;
 class QStandardItemModel;
 class QTableView;
 
@@ -25,6 +27,11 @@ class PatientPage : public QWidget {
   std::int64_t patient_id() const { return patient_id_; }
   QString next_gain_text() const;
   QString jnd_text() const;
+  QString body_text() const;
+  bool archived() const { return archived_; }
+  // Archives the shown patient, or restores it when archived (after the staff member
+  // confirms, unless `confirm` is false); false, with the reason shown, when refused.
+  bool toggle_archived(bool confirm = true);
 
  signals:
   void edit_requested(std::int64_t patient_id);
@@ -32,11 +39,15 @@ class PatientPage : public QWidget {
   void program_requested(std::int64_t patient_id);
   void progress_requested(std::int64_t patient_id);
   void session_opened(std::int64_t session_id);
+  void archive_changed(std::int64_t patient_id);
 
  private:
   const DashboardContext& context_;
   std::int64_t patient_id_ = 0;
+  bool archived_ = false;
   QLabel* title_ = nullptr;
+  QLabel* body_ = nullptr;
+  QPushButton* archive_ = nullptr;
   QLabel* details_ = nullptr;
   QLabel* program_ = nullptr;
   QLabel* jnd_ = nullptr;

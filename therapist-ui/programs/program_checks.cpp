@@ -1,11 +1,14 @@
 #include "programs/program_checks.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include "common/display_text.h"
 #include "egoreach/core/calibration/gain_policy.h"
+#include "egoreach/core/distortion/distortion.h"
 #include "egoreach/db/program_gain.h"
 
 namespace egoreach::ui {
@@ -18,6 +21,54 @@ QString tr(const char* text) {
 
 bool in_range(double value_db) {
   return std::isfinite(value_db) && std::abs(value_db) <= kMaxProgramGain_db;
+}
+
+QString number(double value, int decimals) {
+  return QLocale().toString(value, 'f', decimals);
+}
+
+// The distortion function's fields (errors) and what they mean for the patient (warnings).
+void check_distortion(const db::ProgramData& p, ProgramCheck& check) {
+  if (p.distortion == "uniform")
+    return;
+  if (p.distortion != "exponential" && p.distortion != "cosine") {
+    check.errors[QStringLiteral("distortion")] = tr("Choose a distortion function.");
+    return;
+  }
+  const bool cosine = p.distortion == "cosine";
+  const double max_strength = cosine ? kMaxAbsCosineStrengthM : kMaxAbsExponentialStrength;
+  if (!std::isfinite(p.strength) || std::abs(p.strength) > max_strength)
+    check.errors[QStringLiteral("strength")] =
+        cosine ? tr("Between -%1 and +%1 m.").arg(number(max_strength, 1))
+               : tr("Between -%1 and +%1.").arg(number(max_strength, 0));
+  if (!std::isfinite(p.action_range_m) || p.action_range_m < kMinActionRangeM ||
+      p.action_range_m > kMaxActionRangeM)
+    check.errors[QStringLiteral("action_range_m")] =
+        tr("Between %1 and %2 m.").arg(number(kMinActionRangeM, 2), number(kMaxActionRangeM, 0));
+  if (p.gain_policy != "fixed")
+    check.errors[QStringLiteral("gain_policy")] =
+        tr("The gain policies adapt a uniform gain: an exponential or cosine distortion takes "
+           "the fixed policy.");
+  if (p.gain_db != 0.0)
+    check.errors[QStringLiteral("gain_db")] =
+        tr("An exponential or cosine distortion has no uniform gain: set it to 0 dB.");
+  if (!check.ok())
+    return;
+  if (p.strength == 0.0)
+    check.warnings << tr("A strength of 0 leaves the movement as it is.");
+  if (cosine && !cosine_backward_warning(p.strength, p.action_range_m).empty())
+    check.warnings << tr("The cosine strength %1 m is beyond the action range / pi (%2 m): the "
+                         "displayed hand will move backwards while the real hand moves forwards.")
+                          .arg(number(p.strength, 3),
+                               number(p.action_range_m / std::numbers::pi, 3));
+  if (p.strength > 0.0 && p.max_gain_db <= 0.0)
+    check.warnings << tr("The distortion amplifies the movement but the safety limits allow no "
+                         "amplification (highest gain %1).")
+                          .arg(gain_text(p.max_gain_db));
+  if (p.strength < 0.0 && p.min_gain_db >= 0.0)
+    check.warnings << tr("The distortion hinders the movement but the safety limits allow no "
+                         "hindrance (lowest gain %1).")
+                          .arg(gain_text(p.min_gain_db));
 }
 
 }  // namespace
@@ -53,7 +104,8 @@ ProgramCheck check_program(const db::ProgramData& p, const PatientThreshold& thr
   if (p.gain_policy == "below_jnd" && !threshold.amplification_jnd_db)
     check.errors[QStringLiteral("gain_policy")] =
         tr("This policy needs the patient's JND: calibrate the patient first.");
-  if (!check.ok())
+  check_distortion(p, check);
+  if (!check.ok() || p.distortion != "uniform")
     return check;
 
   const std::optional<double>& jnd = threshold.amplification_jnd_db;

@@ -14,6 +14,7 @@
 
 #include "common/display_text.h"
 #include "common/labels.h"
+#include "egoreach/core/distortion/distortion.h"
 #include "egoreach/db/calibrations.h"
 #include "egoreach/db/patients.h"
 
@@ -61,6 +62,22 @@ ProgramPage::ProgramPage(const DashboardContext& context, QStringList games, QWi
   policy_->setObjectName(QStringLiteral("program_policy"));
   for (const char* code : {"fixed", "below_jnd", "progressive"})
     policy_->addItem(policy_text(code), QString::fromLatin1(code));
+  distortion_ = new QComboBox;
+  distortion_->setObjectName(QStringLiteral("program_distortion"));
+  for (const char* code : {"uniform", "exponential", "cosine"})
+    distortion_->addItem(distortion_text(code), QString::fromLatin1(code));
+  // Wider than the product's ranges so that a value outside them is refused with a message.
+  strength_ = new QDoubleSpinBox;
+  strength_->setObjectName(QStringLiteral("program_strength"));
+  strength_->setRange(-2 * kMaxAbsExponentialStrength, 2 * kMaxAbsExponentialStrength);
+  strength_->setDecimals(3);
+  strength_->setSingleStep(0.01);
+  action_range_ = new QDoubleSpinBox;
+  action_range_->setObjectName(QStringLiteral("program_action_range"));
+  action_range_->setRange(0.0, 2 * kMaxActionRangeM);
+  action_range_->setDecimals(2);
+  action_range_->setSingleStep(0.05);
+  action_range_->setSuffix(QStringLiteral(" m"));
   gain_ = gain_box();
   gain_->setObjectName(QStringLiteral("program_gain"));
   min_gain_ = gain_box();
@@ -71,6 +88,10 @@ ProgramPage::ProgramPage(const DashboardContext& context, QStringList games, QWi
   errors_.add_row(form, QStringLiteral("games"), tr("&Games:"), games_view_);
   errors_.add_row(form, QStringLiteral("sessions_per_week"), tr("Sessions a &week:"), sessions_);
   errors_.add_row(form, QStringLiteral("trials_per_session"), tr("&Trials a session:"), trials_);
+  errors_.add_row(form, QStringLiteral("distortion"), tr("&Distortion:"), distortion_);
+  errors_.add_row(form, QStringLiteral("strength"),
+                  tr("&Strength (exponential: no unit; cosine: m):"), strength_);
+  errors_.add_row(form, QStringLiteral("action_range_m"), tr("&Action range:"), action_range_);
   errors_.add_row(form, QStringLiteral("gain_policy"), tr("Gain &policy:"), policy_);
   errors_.add_row(form, QStringLiteral("gain_db"), tr("Ga&in (fixed, or the first session):"),
                   gain_);
@@ -102,6 +123,9 @@ ProgramPage::ProgramPage(const DashboardContext& context, QStringList games, QWi
   connect(sessions_, &QSpinBox::valueChanged, this, recheck);
   connect(trials_, &QSpinBox::valueChanged, this, recheck);
   connect(policy_, &QComboBox::currentIndexChanged, this, recheck);
+  connect(distortion_, &QComboBox::currentIndexChanged, this, recheck);
+  for (QDoubleSpinBox* box : {strength_, action_range_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, recheck);
   for (QDoubleSpinBox* box : {gain_, min_gain_, max_gain_})
     connect(box, &QDoubleSpinBox::valueChanged, this, recheck);
 }
@@ -136,6 +160,9 @@ void ProgramPage::show_patient(std::int64_t patient_id) {
   sessions_->setValue(d.sessions_per_week);
   trials_->setValue(d.trials_per_session);
   policy_->setCurrentIndex(std::max(0, policy_->findData(qs(d.gain_policy))));
+  distortion_->setCurrentIndex(std::max(0, distortion_->findData(qs(d.distortion))));
+  strength_->setValue(d.strength);
+  action_range_->setValue(d.action_range_m);
   gain_->setValue(d.gain_db);
   min_gain_->setValue(d.min_gain_db);
   max_gain_->setValue(d.max_gain_db);
@@ -156,6 +183,12 @@ db::ProgramData ProgramPage::current() const {
   d.gain_db = gain_->value();
   d.min_gain_db = min_gain_->value();
   d.max_gain_db = max_gain_->value();
+  d.distortion = distortion_->currentData().toString().toStdString();
+  // A uniform gain stores no shape: the fields keep what was typed, in case it is chosen again.
+  if (d.distortion != "uniform") {
+    d.strength = strength_->value();
+    d.action_range_m = action_range_->value();
+  }
   d.active = true;
   return d;
 }
@@ -165,6 +198,9 @@ QStringList ProgramPage::warnings() const {
 }
 
 ProgramCheck ProgramPage::run_checks() {
+  const bool shaped = distortion_->currentData().toString() != QLatin1String("uniform");
+  strength_->setEnabled(shaped);
+  action_range_->setEnabled(shaped);
   ProgramCheck check = check_program(current(), threshold_);
   errors_.clear();
   for (const auto& [key, message] : check.errors)

@@ -1,6 +1,7 @@
 #pragma once
-// Prescribing a program: games, sessions per week, trials per session, the gain policy and
-// its safety limits. Errors show under their field and block saving; warnings (a gain
+// Prescribing a program: games, sessions per week, trials per session, the distortion
+// function (uniform gain, or exponential / cosine near the body), the gain policy and its
+// safety limits. Errors show under their field and block saving; warnings (a gain
 // above the JND, limits that cut the policy) show as the values change.
 
 #include <cstdint>
@@ -42,6 +43,9 @@ class ProgramPage : public QWidget {
   QDoubleSpinBox* min_gain_field() const { return min_gain_; }
   QDoubleSpinBox* max_gain_field() const { return max_gain_; }
   QSpinBox* trials_field() const { return trials_; }
+  QComboBox* distortion_field() const { return distortion_; }
+  QDoubleSpinBox* strength_field() const { return strength_; }
+  QDoubleSpinBox* action_range_field() const { return action_range_; }
 
  signals:
   void saved(std::int64_t patient_id);
@@ -60,6 +64,9 @@ class ProgramPage : public QWidget {
   QSpinBox* sessions_ = nullptr;
   QSpinBox* trials_ = nullptr;
   QComboBox* policy_ = nullptr;
+  QComboBox* distortion_ = nullptr;
+  QDoubleSpinBox* strength_ = nullptr;
+  QDoubleSpinBox* action_range_ = nullptr;
   QDoubleSpinBox* gain_ = nullptr;
   QDoubleSpinBox* min_gain_ = nullptr;
   QDoubleSpinBox* max_gain_ = nullptr;

@@ -25,7 +25,9 @@ Result<std::int64_t> find_patient(const db::Database& database, const std::strin
   std::int64_t id = 0;
   const auto [ptr, ec] = std::from_chars(key.data(), key.data() + key.size(), id);
   const bool numeric = ec == std::errc() && ptr == key.data() + key.size();
-  auto list = db::PatientRepository(database).list(db::Principal::local_operator());
+  // Archived patients too: their records are still exported.
+  auto list = db::PatientRepository(database).list(db::Principal::local_operator(),
+                                                   db::PatientListScope::kAll);
   if (!list)
     return make_error(list.error());
   for (const db::PatientSummary& p : list.value()) {

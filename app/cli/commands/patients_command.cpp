@@ -22,7 +22,9 @@ int run_patients_command(const std::vector<std::string>& raw) {
   auto db = open_database_for_reading("patients list", database_path(args.value()));
   if (!db)
     return report_error("patients list", db.error());
-  auto list = db::PatientRepository(db.value()).list(db::Principal::local_operator());
+  // Every patient, archived ones included (the line format is SPEC section 8's).
+  auto list = db::PatientRepository(db.value())
+                  .list(db::Principal::local_operator(), db::PatientListScope::kAll);
   if (!list)
     return report_error("patients list", list.error());
   if (Status s = db.value().check_unchanged(); !s)

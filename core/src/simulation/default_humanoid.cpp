@@ -8,7 +8,17 @@ namespace egoreach::simulation {
 
 Skeleton make_default_humanoid(float height_m) {
   assert(height_m > 0.0f);
-  const float h = height_m;
+  return make_humanoid(proportional_body_dimensions(height_m));
+}
+
+Skeleton make_humanoid(const BodyDimensions& body) {
+  assert(check_body_dimensions(body).ok());
+  const auto h = static_cast<float>(body.stature_m);
+  const auto upper_arm = static_cast<float>(body.upper_arm_m);
+  const auto forearm = static_cast<float>(body.forearm_m);
+  // The shoulder joint (clavicle) stays at 0.03 H from the midline; the upper-arm joint
+  // sits at half the shoulder width.
+  const float clavicle = 0.5f * static_cast<float>(body.shoulder_width_m) - 0.03f * h;
   Skeleton s;
   // Heights as fractions of H (Drillis & Contini): hip joint 0.53, shoulder 0.818, chin
   // 0.87; upper arm 0.186, forearm 0.146, thigh 0.245, shin 0.246, ankle height 0.039;
@@ -24,9 +34,9 @@ Skeleton make_default_humanoid(float height_m) {
     const JointIndex shoulder =
         s.add_joint(name("Shoulder"), chest, {side * 0.03f * h, 0.10f * h, 0.0f});
     const JointIndex upper =
-        s.add_joint(name("UpperArm"), shoulder, {side * 0.1f * h, 0.008f * h, 0.0f});
-    const JointIndex lower = s.add_joint(name("LowerArm"), upper, {0.0f, -0.186f * h, 0.0f});
-    const JointIndex hand = s.add_joint(name("Hand"), lower, {0.0f, -0.146f * h, 0.0f});
+        s.add_joint(name("UpperArm"), shoulder, {side * clavicle, 0.008f * h, 0.0f});
+    const JointIndex lower = s.add_joint(name("LowerArm"), upper, {0.0f, -upper_arm, 0.0f});
+    const JointIndex hand = s.add_joint(name("Hand"), lower, {0.0f, -forearm, 0.0f});
     s.set_end_site(hand, {0.0f, -0.108f * h, 0.0f});
   }
   for (const float side : {1.0f, -1.0f}) {

@@ -7,11 +7,15 @@
 // Program gain policies: "fixed" -> FixedGainPolicy(gain_db); "below_jnd" -> 80 % of the
 // amplification JND; "progressive" -> PerformanceGainPolicy starting at gain_db. Safety
 // limits: max amplification = max(0, max_gain_db), max hindrance = max(0, -min_gain_db),
-// max change between sessions 1 dB (the program has no such field yet).
+// max change between sessions 1 dB (the program has no such field yet). Distortion:
+// "uniform" plays the policy's gain; "exponential" and "cosine" play
+// Distortion::exponential / Distortion::cosine(strength, action_range_m) instead.
 
 #include <cstdint>
+#include <optional>
 
 #include "egoreach/core/calibration/gain_policy.h"
+#include "egoreach/core/distortion/distortion.h"
 #include "egoreach/core/result.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/principal.h"
@@ -21,6 +25,9 @@ namespace egoreach::db {
 
 calibration::GainPolicy program_gain_policy(const ProgramData& program);
 calibration::SafetyLimits program_safety_limits(const ProgramData& program);
+// The program's exponential or cosine distortion; empty for a uniform gain (the policy's).
+// Errors: a stored program whose fields validate_program refuses, naming the program.
+Result<std::optional<Distortion>> program_distortion(const ProgramData& program);
 
 // The latest calibration's JND (as the amplification JND) and every earlier session with
 // trials, oldest first. Staff, or the kiosk of that patient.

@@ -1,7 +1,7 @@
 #pragma once
-// Programs: a therapist's prescription for one patient (games, session plan, gain policy
-// and its safety limits). Only staff create or change them; a kiosk may read the active
-// program of its own patient, to start what was prescribed.
+// Programs: a therapist's prescription for one patient (games, session plan, the
+// distortion function, the gain policy and its safety limits). Only staff create or change them; a
+// kiosk may read the active program of its own patient, to start what was prescribed.
 
 #include <cstdint>
 #include <optional>
@@ -24,8 +24,18 @@ struct ProgramData {
   double gain_db = 0.0;               // starting gain
   double min_gain_db = 0.0;           // safety limits: the game never leaves [min, max]
   double max_gain_db = 0.0;
+  // The distortion's shape (SPEC section 2): "uniform" applies the policy's gain everywhere;
+  // "exponential" (strength dimensionless, |s| <= 10) and "cosine" (strength metres,
+  // |s| <= 1) distort within action_range_m (0.01..2 m) of the body and take the fixed
+  // policy at 0 dB (a gain policy adapts a uniform gain). Both 0 with "uniform".
+  std::string distortion = "uniform";
+  double strength = 0.0;
+  double action_range_m = 0.0;
   bool active = true;
 };
+
+// The field checks of create, the error naming the program and the field.
+Status validate_program(const ProgramData& data);
 
 struct Program {
   std::int64_t id = 0;
@@ -37,7 +47,8 @@ class ProgramRepository {
  public:
   explicit ProgramRepository(const Database& db) : db_(db) {}
 
-  // Staff only. Creating an active program deactivates the patient's previous ones.
+  // Staff only. Creating an active program deactivates the patient's previous ones; an
+  // archived patient gets none (nor may one of its programs be activated).
   Result<std::int64_t> create(const Principal& who, const ProgramData& data);
   Status set_active(const Principal& who, std::int64_t program_id, bool active);
   Result<Program> get(const Principal& who, std::int64_t program_id) const;
