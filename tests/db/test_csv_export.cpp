@@ -6,6 +6,7 @@
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/csv_export.h"
 #include "egoreach/db/patients.h"
+#include "egoreach/db/programs.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/staircase_runs.h"
@@ -188,6 +189,52 @@ void TestCsvExport::export_round_trips_through_a_parser() {
   auto identified = export_patient_csv(db, therapist(), p, true);
   QVERIFY(identified.ok());
   QCOMPARE(as_map(parse_csv(identified.value().trials), 1)["full_name"], std::string("Jane Doe"));
+
+  // A cosine program's session carries its distortion; the measured body is a score of
+  // kind body; an archived patient is still exported.
+  ProgramData cosine;
+  cosine.patient_id = p;
+  cosine.name = "cosine";
+  cosine.games = {"reaching"};
+  cosine.distortion = "cosine";
+  cosine.strength = 0.0625;
+  cosine.action_range_m = 0.375;
+  const std::int64_t prog = ProgramRepository(db).create(therapist(), cosine).value();
+  auto s2 = sessions.start(therapist(), p, prog, "reaching", 1'700'000'200'000);
+  QVERIFY2(s2.ok(), s2.ok() ? "" : s2.error().c_str());
+  QVERIFY(
+      sessions.finish(therapist(), s2.value(), SessionStatus::kCompleted, 1'700'000'300'000).ok());
+  PatientData measured = pd;
+  measured.height_m = 1.64;
+  measured.body_source = "tape";
+  measured.shoulder_width_m = 0.375;
+  measured.upper_arm_m = 0.3125;
+  measured.forearm_m = 0.25;
+  QVERIFY(PatientRepository(db).update(therapist(), p, measured).ok());
+  QVERIFY(PatientRepository(db).set_archived(therapist(), p, true).ok());
+  auto archived = export_patient_csv(db, therapist(), p);
+  QVERIFY2(archived.ok(), archived.ok() ? "" : archived.error().c_str());
+  const Rows shaped = parse_csv(archived.value().sessions);
+  QCOMPARE(shaped.size(), std::size_t{3});
+  auto first = as_map(shaped, 1), second = as_map(shaped, 2);
+  QCOMPARE(first["distortion"], std::string(""));  // no program
+  QCOMPARE(second["distortion"], std::string("cosine"));
+  QCOMPARE(std::stod(second["strength"]), 0.0625);
+  QCOMPARE(std::stod(second["action_range_m"]), 0.375);
+  const Rows body_scores = parse_csv(archived.value().scores);
+  std::map<std::string, std::map<std::string, std::string>> body;
+  for (std::size_t r = 1; r < body_scores.size(); ++r) {
+    auto row = as_map(body_scores, r);
+    if (row["kind"] == "body")
+      body[row["scale"]] = row;
+  }
+  QCOMPARE(body.size(), std::size_t{4});
+  QCOMPARE(std::stod(body["stature"]["score"]), 1.64);
+  QCOMPARE(std::stod(body["shoulder_width"]["score"]), 0.375);
+  QCOMPARE(std::stod(body["upper_arm"]["score"]), 0.3125);
+  QCOMPARE(std::stod(body["forearm"]["score"]), 0.25);
+  QCOMPARE(body["forearm"]["unit"], std::string("m"));
+  QCOMPARE(body["forearm"]["instrument"], std::string("tape"));
 }
 
 void TestCsvExport::kiosk_cannot_export() {

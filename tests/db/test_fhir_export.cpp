@@ -61,7 +61,14 @@ void TestFhirExport::initTestCase() {
   PatientRepository patients(*db_);
   PatientData named = patients.get(therapist(), patient_).value().data;
   named.full_name = "Marie Curie";
+  // A body measured with a tape (four Observations), and archived: still exported.
+  named.height_m = 1.64;
+  named.body_source = "tape";
+  named.shoulder_width_m = 0.375;
+  named.upper_arm_m = 0.3125;
+  named.forearm_m = 0.25;
   QVERIFY(patients.update(therapist(), patient_, named).ok());
+  QVERIFY(patients.set_archived(therapist(), patient_, true).ok());
   auto bundle = export_patient_fhir(*db_, therapist(), patient_);
   QVERIFY2(bundle.ok(), bundle.ok() ? "" : bundle.error().c_str());
   bundle_ = bundle.value();
@@ -85,8 +92,8 @@ void TestFhirExport::bundle_is_structurally_complete() {
   QCOMPARE(counts["Procedure"], 2);
   QCOMPARE(counts["QuestionnaireResponse"], 1);
   // Per session: trial count, success rate, gain, peak speed, movement time, SPARC, LDLJ
-  // (7); plus the JND, the Fugl-Meyer score and the SUS total.
-  QCOMPARE(counts["Observation"], 2 * 7 + 3);
+  // (7); plus the JND, the Fugl-Meyer score, the SUS total and the body's four lengths.
+  QCOMPARE(counts["Observation"], 2 * 7 + 3 + 4);
   int quantities = 0;
   for (const QJsonValue& e : b["entry"].toArray()) {
     const QJsonObject r = e.toObject()["resource"].toObject();
@@ -109,7 +116,20 @@ void TestFhirExport::bundle_is_structurally_complete() {
       QCOMPARE(coding["system"].toString(), QString::fromLatin1(kEgoReachCodeSystem));
     }
   }
-  QCOMPARE(quantities, 2 * 6 + 3);
+  QCOMPARE(quantities, 2 * 6 + 3 + 4);
+  bool upper_arm = false;
+  for (const QJsonValue& e : b["entry"].toArray()) {
+    const QJsonObject r = e.toObject()["resource"].toObject();
+    if (r["resourceType"].toString() == QStringLiteral("Patient"))
+      QCOMPARE(r["active"].toBool(true), false);  // archived
+    const QJsonObject coding = r["code"].toObject()["coding"].toArray()[0].toObject();
+    if (coding["code"].toString() == QStringLiteral("body-upper-arm")) {
+      upper_arm = true;
+      QCOMPARE(r["valueQuantity"].toObject()["value"].toDouble(), 0.3125);
+      QCOMPARE(r["valueQuantity"].toObject()["code"].toString(), QStringLiteral("m"));
+    }
+  }
+  QVERIFY(upper_arm);
   QVERIFY(bundle_.find("\"code\": \"dB\"") != std::string::npos);
   QVERIFY(bundle_.find("\"code\": \"m/s\"") != std::string::npos);
 }
