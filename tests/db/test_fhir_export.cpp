@@ -122,8 +122,9 @@ void TestFhirExport::bundle_is_structurally_complete() {
     const QJsonObject r = e.toObject()["resource"].toObject();
     if (r["resourceType"].toString() == QStringLiteral("Patient"))
       QCOMPARE(r["active"].toBool(true), false);  // archived
-    const QJsonObject coding = r["code"].toObject()["coding"].toArray()[0].toObject();
-    if (coding["code"].toString() == QStringLiteral("body-upper-arm")) {
+    const QJsonArray codings = r["code"].toObject()["coding"].toArray();
+    if (!codings.isEmpty() &&
+        codings[0].toObject()["code"].toString() == QStringLiteral("body-upper-arm")) {
       upper_arm = true;
       QCOMPARE(r["valueQuantity"].toObject()["value"].toDouble(), 0.3125);
       QCOMPARE(r["valueQuantity"].toObject()["code"].toString(), QStringLiteral("m"));
