@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "egoreach/db/audit_log.h"
+#include "egoreach/db/patients.h"
 #include "sql.h"
 #include "stored_checksums.h"
 
@@ -140,13 +141,8 @@ Status SessionRepository::check_request(const Principal& who, std::int64_t patie
                                         const std::string& game, const std::string& where) const {
   if (game.empty())
     return make_error("session: field game is empty");
-  auto patient = detail::run(db_, "SELECT 1 FROM patients WHERE id = ?",
-                             {QVariant(static_cast<qlonglong>(patient_id))}, where);
-  if (!patient)
-    return make_error(patient.error());
-  if (!patient.value().next())
-    return make_error(where + ": no patient " + std::to_string(patient_id));
-  patient.value().finish();
+  if (Status s = require_active_patient(db_, patient_id, "play a session"); !s)
+    return make_error(s.error());
   if (program_id) {
     auto prog = detail::run(db_, "SELECT patient_id, games FROM programs WHERE id = ?",
                             {QVariant(static_cast<qlonglong>(*program_id))}, where);
@@ -266,6 +262,9 @@ Result<RunningSession> SessionRepository::claim(const Principal& who, std::int64
     return make_error(where + ": it is not planned (it is " +
                       std::string(session_status_name(found.value().status)) + ")");
   }
+  // A patient archived after the session was planned plays no more.
+  if (Status s = require_active_patient(db_, found.value().patient_id, "play a session"); !s)
+    return make_error(s.error());
   auto patient = leave_planned(db_, session_id, "active", "started_at_ms", at_ms, where);
   if (!patient)
     return make_error(patient.error());

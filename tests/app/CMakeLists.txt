@@ -72,3 +72,5 @@ elseif(TARGET egoreach_simxr)
 endif()
 egoreach_add_test(test_cli_instruments SOURCES test_cli_instruments.cpp LABEL app)
 add_dependencies(test_cli_instruments egoreach-cli)
+egoreach_add_test(test_session_plan SOURCES test_session_plan.cpp
+  LIBRARIES egoreach::db egoreach::session egoreach_db_test_support LABEL app)

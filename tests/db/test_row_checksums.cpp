@@ -182,7 +182,7 @@ void TestRowChecksums::migration_7_computes_checksums_of_existing_rows() {
     auto old = Database::open(scratch.location(), v4);
     QVERIFY2(old.ok(), old.ok() ? "" : old.error().c_str());
     const Database& db = old.value();
-    const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("OLD")).value();
+    const std::int64_t p = insert_old_patient(db, "OLD");
     auto s = SessionRepository(db).start(therapist(), p, std::nullopt, "g", 1000).value();
     // Rows as version 4 stored them: no checksum columns yet. Binary data with every byte
     // value, details with non-ASCII text, one trial without details.
