@@ -154,9 +154,13 @@ std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int tria
   PatientRepository patient_repo(db);
   SessionRepository sessions(db);
   TrialRepository trial_repo(db);
+  // A database left at a version before the patients' records has none of their columns.
+  const bool old_patients = db.schema_version().value() < kPatientRecordVersion;
   for (int p = 0; p < patients; ++p) {
+    const std::string pseudonym = "S" + std::to_string(100 + p);
     const std::int64_t pid =
-        patient_repo.create(therapist(), patient_named("S" + std::to_string(100 + p))).value();
+        old_patients ? insert_old_patient(db, pseudonym)
+                     : patient_repo.create(therapist(), patient_named(pseudonym)).value();
     auto running = sessions.start(therapist(), pid, std::nullopt, "reaching", 1000000).value();
     for (int k = 0; k < trials; ++k) {
       TrialRecord t;

@@ -91,6 +91,17 @@ QStringList rows_of(const Database& db, const QString& table, const QString& col
   return out;
 }
 
+// The columns a table has now, for reading the same ones after later migrations add more.
+QString columns_of(const Database& db, const QString& table) {
+  QSqlQuery q(db.connection());
+  if (!q.exec(QStringLiteral("SELECT * FROM %1 WHERE 1 = 0").arg(table)))
+    return QStringLiteral("error");
+  QStringList names;
+  for (int i = 0; i < q.record().count(); ++i)
+    names << q.record().fieldName(i);
+  return names.join(QStringLiteral(", "));
+}
+
 bool exec(const Database& db, const QString& sql) {
   QSqlQuery q(db.connection());
   if (!q.exec(sql)) {
@@ -309,6 +320,7 @@ void TestPlannedSessions::migration_keeps_every_row_of_a_populated_version_7() {
   ScratchDatabase scratch(static_cast<Backend>(backend));
   EGOREACH_REQUIRE_BACKEND(scratch);
   std::map<QString, QStringList> before;
+  std::map<QString, QString> columns;  // each table's version 7 columns
   QStringList sessions_before;
   {
     OpenOptions old;
@@ -337,8 +349,10 @@ void TestPlannedSessions::migration_keeps_every_row_of_a_populated_version_7() {
     QVERIFY(exec(db.value(), QStringLiteral("INSERT INTO questionnaire_responses (patient_id, "
                                             "session_id, instrument, instrument_version, "
                                             "answered_at_ms) VALUES (1, 2, 'sus', '1', 9)")));
-    for (const QString& table : kTables)
-      before[table] = rows_of(db.value(), table);
+    for (const QString& table : kTables) {
+      columns[table] = columns_of(db.value(), table);
+      before[table] = rows_of(db.value(), table, columns[table]);
+    }
     sessions_before = rows_of(db.value(), QStringLiteral("sessions"), kSessionColumnsV7);
     QCOMPARE(sessions_before.size(), 6);
     QCOMPARE(before[QStringLiteral("trials")].size(), 12);
@@ -348,7 +362,7 @@ void TestPlannedSessions::migration_keeps_every_row_of_a_populated_version_7() {
   QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
   QCOMPARE(db.value().schema_version().value(), latest_schema_version());
   for (const QString& table : kTables)
-    QCOMPARE(rows_of(db.value(), table), before[table]);
+    QCOMPARE(rows_of(db.value(), table, columns[table]), before[table]);
   QCOMPARE(rows_of(db.value(), QStringLiteral("sessions"), kSessionColumnsV7), sessions_before);
   QCOMPARE(rows_of(db.value(), QStringLiteral("sessions"),
                    QStringLiteral("DISTINCT COALESCE(planned_trials, -1), COALESCE(gain_db, -1), "
