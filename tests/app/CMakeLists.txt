@@ -45,31 +45,27 @@ add_dependencies(test_cli_track egoreach-cli)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 set(EGOREACH_XR_TEST_RUNTIME "" CACHE FILEPATH
   "OpenXR runtime manifest the xr session tests play on (default: the simulated runtime)")
+# A test that starts egoreach-play, told the manifest of the runtime its --xr sessions use.
+function(egoreach_plays_on_xr_test_runtime test)
+  add_dependencies(${test} egoreach-play)
+  if(EGOREACH_XR_TEST_RUNTIME)
+    target_compile_definitions(${test} PRIVATE
+      EGOREACH_XR_RUNTIME_MANIFEST="${EGOREACH_XR_TEST_RUNTIME}")
+  elseif(TARGET egoreach_simxr)
+    target_compile_definitions(${test} PRIVATE
+      EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
+    add_dependencies(${test} egoreach_simxr)
+  endif()
+endfunction()
 egoreach_add_test(test_play_modes SOURCES test_play_modes.cpp
   LIBRARIES egoreach::db Qt6::Gui LABEL xr XVFB)
-add_dependencies(test_play_modes egoreach-play)
-if(EGOREACH_XR_TEST_RUNTIME)
-  target_compile_definitions(test_play_modes PRIVATE
-    EGOREACH_XR_RUNTIME_MANIFEST="${EGOREACH_XR_TEST_RUNTIME}")
-elseif(TARGET egoreach_simxr)
-  target_compile_definitions(test_play_modes PRIVATE
-    EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
-  add_dependencies(test_play_modes egoreach_simxr)
-endif()
+egoreach_plays_on_xr_test_runtime(test_play_modes)
 
 # egoreach-play --session: refusals in every mode, progress lines, the stop (under Xvfb for
 # the --desktop refusals).
 egoreach_add_test(test_play_session SOURCES test_play_session.cpp
   LIBRARIES egoreach::db LABEL app XVFB)
-add_dependencies(test_play_session egoreach-play)
-if(EGOREACH_XR_TEST_RUNTIME)
-  target_compile_definitions(test_play_session PRIVATE
-    EGOREACH_XR_RUNTIME_MANIFEST="${EGOREACH_XR_TEST_RUNTIME}")
-elseif(TARGET egoreach_simxr)
-  target_compile_definitions(test_play_session PRIVATE
-    EGOREACH_XR_RUNTIME_MANIFEST="${PROJECT_BINARY_DIR}/bin/egoreach-simxr.json")
-  add_dependencies(test_play_session egoreach_simxr)
-endif()
+egoreach_plays_on_xr_test_runtime(test_play_session)
 egoreach_add_test(test_cli_instruments SOURCES test_cli_instruments.cpp LABEL app)
 add_dependencies(test_cli_instruments egoreach-cli)
 egoreach_add_test(test_session_plan SOURCES test_session_plan.cpp
