@@ -35,6 +35,7 @@ add_subdirectory(db)
 add_subdirectory(games)
 add_subdirectory(therapist-ui)
 add_subdirectory(app)
+add_subdirectory(installer)
 
 if(EGOREACH_BUILD_TESTS)
   enable_testing()
