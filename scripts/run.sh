@@ -8,7 +8,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${EGOREACH_BUILD_DIR:-$root/build}"
 
 "$root/scripts/install-dependencies.sh"
-cmake -S "$root" -B "$build" -G Ninja
+# Configured as scripts/test.sh configures, so that running one after the other builds once.
+cmake -S "$root" -B "$build" -G Ninja -DEGOREACH_WARNINGS_AS_ERRORS=ON
 cmake --build "$build"
 
 # The file the dashboard and egoreach-cli open by default (db::default_database_path).
