@@ -16,6 +16,8 @@ cmake --build "$build"
 database="${EGOREACH_DB:-${XDG_DATA_HOME:-$HOME/.local/share}/EgoReach/egoreach.sqlite}"
 if [ ! -e "$database" ]; then
   echo "First run: creating the demonstration clinic in $database"
+  # egoreach-cli demo creates the file, not its folder (the data folder of a new account).
+  mkdir -p "$(dirname "$database")"
   EGOREACH_DB="$database" "$build/bin/egoreach-cli" demo
 fi
 
