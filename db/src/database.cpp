@@ -407,7 +407,8 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
     c.setHostName(detail::qs(info.value().host));
     c.setPort(info.value().port);
     c.setUserName(detail::qs(info.value().user));
-    c.setPassword(detail::qs(info.value().password));
+    c.setPassword(
+        detail::qs(location.pg_password.empty() ? info.value().password : location.pg_password));
     c.setDatabaseName(detail::qs(info.value().dbname));
     if (!c.open()) {
       return make_error(where + ": cannot connect: " + detail::str(c.lastError().text()));
@@ -423,6 +424,20 @@ Result<Database> Database::open(const DatabaseLocation& location, const OpenOpti
       return make_error(s.error());
   }
 
+  if (options.read_only && !options.accept_older_schema) {
+    // The repositories read the latest schema's columns; an older database read as if it
+    // were current would fail on a missing column, or show a half record.
+    auto version = db.schema_version();
+    if (!version)
+      return make_error(version.error());
+    if (version.value() < latest_schema_version()) {
+      return make_error(where + ": schema version " + std::to_string(version.value()) +
+                        ", older than this build's " + std::to_string(latest_schema_version()) +
+                        ": it must be migrated before it is read; open it read-write once "
+                        "(the dashboard, or egoreach-cli db init --db " +
+                        where + ", which migrates it and keeps every row)");
+    }
+  }
   if (!options.read_only && options.migrate) {
     if (Status s = migrate(db, target); !s)
       return make_error(s.error());

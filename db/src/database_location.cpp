@@ -21,6 +21,59 @@ DatabaseLocation DatabaseLocation::postgres(std::string conninfo) {
   return l;
 }
 
+Result<DatabaseLocation> DatabaseLocation::from_argument(const std::string& text) {
+  std::string rest;
+  for (const char* scheme : {"postgresql://", "postgres://"}) {
+    if (text.starts_with(scheme))
+      rest = text.substr(std::string(scheme).size());
+  }
+  if (rest.empty())
+    return sqlite(text);
+  const auto bad = [&](const std::string& why) {
+    return make_error("--db " + text + ": " + why +
+                      " (expected postgresql://user@host:port/database)");
+  };
+  PgConnectionInfo info;
+  const std::size_t slash = rest.find('/');
+  if (slash == std::string::npos || slash + 1 == rest.size())
+    return bad("no database name");
+  info.dbname = rest.substr(slash + 1);
+  std::string server = rest.substr(0, slash);
+  if (const std::size_t at = server.rfind('@'); at != std::string::npos) {
+    info.user = server.substr(0, at);
+    server = server.substr(at + 1);
+    // Not repeated in the message: an error must not log a password.
+    if (info.user.find(':') != std::string::npos)
+      return make_error(
+          "--db postgresql://...: a password in the address would show in the "
+          "process list; give it in PGPASSWORD or the password file (~/.pgpass)");
+  }
+  if (const std::size_t colon = server.rfind(':'); colon != std::string::npos) {
+    const std::string port = server.substr(colon + 1);
+    char* tail = nullptr;
+    const long p = std::strtol(port.c_str(), &tail, 10);
+    if (port.empty() || *tail != '\0' || p <= 0 || p > 65535)
+      return bad("port '" + port + "' is not a port (1-65535)");
+    info.port = static_cast<int>(p);
+    server = server.substr(0, colon);
+  }
+  info.host = server;
+  for (const std::string* part : {&info.host, &info.user, &info.dbname}) {
+    if (part->find_first_of(" \t;=/?") != std::string::npos)
+      return bad("'" + *part + "' holds a character a name cannot have");
+  }
+  if (info.host.empty())
+    return bad("no host");
+  return postgres(pg_conninfo_of(info));
+}
+
+std::string pg_conninfo_of(const PgConnectionInfo& info) {
+  std::string out = "host=" + info.host + ";port=" + std::to_string(info.port);
+  if (!info.user.empty())
+    out += ";user=" + info.user;
+  return out + ";dbname=" + info.dbname;
+}
+
 std::string DatabaseLocation::describe() const {
   if (backend == Backend::kSqlite)
     return sqlite_path;

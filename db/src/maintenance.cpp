@@ -162,6 +162,7 @@ std::string safety_copy_path(const std::string& target) {
 OpenOptions reading() {
   OpenOptions o;
   o.read_only = true;
+  o.accept_older_schema = true;
   o.record_damage = false;
   return o;
 }

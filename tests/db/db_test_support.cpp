@@ -203,6 +203,7 @@ std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int tria
 OpenOptions read_only_options() {
   OpenOptions o;
   o.read_only = true;
+  o.accept_older_schema = true;
   o.record_damage = false;
   return o;
 }

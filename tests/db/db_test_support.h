@@ -65,7 +65,8 @@ std::vector<std::string> folder_listing(const std::string& dir);
 // trial ids.
 std::vector<std::int64_t> seed_clinic(const Database& db, int patients, int trials);
 
-// A read-only open that keeps no damage record (the tests' own reads).
+// A read-only open that keeps no damage record and reads any schema version (the tests'
+// own reads).
 OpenOptions read_only_options();
 
 // Runs `use` with a plain read-only QSQLITE connection to `path` that takes no lock and

@@ -5,6 +5,8 @@
 // that may not create; a -wal that is not the database's is refused by every open and
 // nothing is merged; a change made while a snapshot is read is detected. PostgreSQL:
 // read-only connections cannot write, and a database that is not EgoReach's is refused.
+// A database at any older schema version is refused by a read-only open, untouched, with
+// a message naming it and both versions, and read once a read-write open migrated it.
 #include <QtTest>
 
 #include <filesystem>
@@ -35,6 +37,8 @@ class TestReadOnlyOpen : public QObject {
   void logs_that_cannot_be_the_databases_are_refused();
   void a_change_while_reading_a_snapshot_is_detected();
   void postgresql_read_only_connections_cannot_write();
+  void an_older_schema_is_refused_until_migrated_data();
+  void an_older_schema_is_refused_until_migrated();
 };
 
 namespace {
@@ -458,6 +462,59 @@ void TestReadOnlyOpen::postgresql_read_only_connections_cannot_write() {
   QVERIFY(!foreign.ok());
   QVERIFY2(foreign.error().find("not an EgoReach database") != std::string::npos,
            foreign.error().c_str());
+}
+
+void TestReadOnlyOpen::an_older_schema_is_refused_until_migrated_data() {
+  QTest::addColumn<int>("backend");
+  QTest::addColumn<int>("version");
+  for (int v : schema_versions()) {
+    if (v == latest_schema_version())
+      continue;
+    QTest::addRow("sqlite v%d", v) << static_cast<int>(Backend::kSqlite) << v;
+    QTest::addRow("postgresql v%d", v) << static_cast<int>(Backend::kPostgres) << v;
+  }
+}
+
+void TestReadOnlyOpen::an_older_schema_is_refused_until_migrated() {
+  QFETCH(int, backend);
+  QFETCH(int, version);
+  ScratchDatabase scratch(static_cast<Backend>(backend));
+  EGOREACH_REQUIRE_BACKEND(scratch);
+  {
+    OpenOptions old;
+    old.target_version = version;
+    auto db = Database::open(scratch.location(), old);
+    QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+    insert_old_patient(db.value(), "OLD1");
+  }
+  const bool sqlite = scratch.location().backend == Backend::kSqlite;
+  const std::string path = scratch.location().sqlite_path;
+  const auto before = sqlite ? database_digests(path) : std::map<std::string, std::string>{};
+  auto refused = Database::open(scratch.location(), read_only());
+  QVERIFY(!refused.ok());
+  const std::string& e = refused.error();
+  QVERIFY2(e.find(scratch.location().describe()) != std::string::npos, e.c_str());
+  QVERIFY2(e.find("schema version " + std::to_string(version) + ",") != std::string::npos,
+           e.c_str());
+  QVERIFY2(e.find("this build's " + std::to_string(latest_schema_version())) != std::string::npos,
+           e.c_str());
+  QVERIFY2(e.find("open it read-write once") != std::string::npos, e.c_str());
+  if (sqlite)
+    QCOMPARE(database_digests(path), before);
+  {
+    // Maintenance reads any version, as it is.
+    OpenOptions any = read_only();
+    any.accept_older_schema = true;
+    auto db = Database::open(scratch.location(), any);
+    QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+    QCOMPARE(db.value().schema_version().value(), version);
+  }
+  if (sqlite)
+    QCOMPARE(database_digests(path), before);
+  QVERIFY(Database::open(scratch.location(), existing_only()).ok());
+  auto db = Database::open(scratch.location(), read_only());
+  QVERIFY2(db.ok(), db.ok() ? "" : db.error().c_str());
+  QCOMPARE(pseudonyms(db.value()), std::vector<std::string>{"OLD1"});
 }
 
 QTEST_GUILESS_MAIN(TestReadOnlyOpen)

@@ -420,6 +420,9 @@ void TestSchema::read_only_open_never_creates_or_migrates() {
     v1.target_version = 1;
     QVERIFY(Database::open(DatabaseLocation::sqlite(old), v1).ok());
   }
+  // Refused as older than this build's schema, and left at version 1.
+  QVERIFY(!Database::open(DatabaseLocation::sqlite(old), ro).ok());
+  ro.accept_older_schema = true;
   auto db = Database::open(DatabaseLocation::sqlite(old), ro);
   QVERIFY(db.ok());
   QCOMPARE(db.value().schema_version().value(), 1);

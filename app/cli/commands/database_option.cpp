@@ -28,10 +28,11 @@ std::string database_path(const ArgumentList& args) {
   return db::default_database_path();
 }
 
-Result<db::Database> open_database_for_reading(const std::string& command,
-                                               const std::string& path) {
+Result<db::Database> open_database_for_reading(const std::string& command, const std::string& path,
+                                               SchemaAge accepted) {
   db::OpenOptions options;
   options.read_only = true;
+  options.accept_older_schema = accepted == SchemaAge::kAnyVersion;
   auto db = db::Database::open(db::DatabaseLocation::sqlite(path), options);
   if (!db)
     return make_error(with_advice(db.error(), path));

@@ -13,8 +13,12 @@ std::string database_path(const ArgumentList& args);
 
 // Opens an existing EgoReach database read-only: commands that only read never write it
 // (nor its -wal and -shm), and work on read-only media. A database recorded as damaged is
-// opened with a warning on standard error.
-Result<db::Database> open_database_for_reading(const std::string& command, const std::string& path);
+// opened with a warning on standard error. A database at an older schema version is
+// refused (it must be migrated by a read-write open first) unless the command reads only
+// what every version stores the same way (kAnyVersion).
+enum class SchemaAge { kLatestOnly, kAnyVersion };
+Result<db::Database> open_database_for_reading(const std::string& command, const std::string& path,
+                                               SchemaAge accepted = SchemaAge::kLatestOnly);
 
 // Opens an existing EgoReach database read-write (migrating it): never creates one, and
 // refuses one recorded as damaged.

@@ -34,7 +34,9 @@ int run_export_motion_command(const std::vector<std::string>& raw) {
   const std::string path = *args.value().value("db");
   const std::string out = *args.value().value("out");
 
-  auto database = open_database_for_reading(cmd, path);
+  // A trial's recording is stored the same way at every schema version (an older motion
+  // format is decoded as such), so an unmigrated database is read as it is.
+  auto database = open_database_for_reading(cmd, path, SchemaAge::kAnyVersion);
   if (!database)
     return report_error(cmd, database.error());
   const std::string what = "trial " + std::to_string(trial) + " of " + path;

@@ -51,6 +51,10 @@ struct OpenOptions {
   // database without tables). Only `db init`, `demo` and tests create.
   bool create_if_missing = true;
   bool read_only = false;  // no PRAGMA that writes, no migration, no recovery
+  // A read-only open refuses a database at an older schema version (it must be migrated
+  // by a read-write open first), naming it and both versions; maintenance that reads any
+  // version (check, backup, restore) accepts it.
+  bool accept_older_schema = false;
   bool migrate = true;
   int busy_timeout_ms = 10000;
   // Migrate only up to this version (tests of migrations from earlier versions); -1 = latest.
