@@ -36,6 +36,7 @@ add_library(egoreach_db STATIC
   src/password_hasher.cpp
   src/patient_record.cpp
   src/patients.cpp
+  src/pg_password_file.cpp
   src/principal.cpp
   src/program_gain.cpp
   src/programs.cpp

@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
 
 set(EGOREACH_THERAPIST_UI_SOURCES
   common/form_errors.cpp
+  common/database_probe.cpp
   common/game_process.cpp
   common/labels.cpp
   common/background_work.cpp
@@ -29,6 +30,7 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   sessions/session_monitor.cpp
   admin/audit_log_model.cpp
   admin/admin_page.cpp
+  admin/database_location_form.cpp
   admin/restore_backup.cpp
   kiosk/kiosk_page.cpp
   questionnaires/questionnaires_page.cpp

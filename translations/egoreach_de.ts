@@ -323,34 +323,6 @@
         <translation>Datenbank &amp;prüfen</translation>
     </message>
     <message>
-        <source>Database location (used at the next start)</source>
-        <translation>Speicherort der Datenbank (beim nächsten Start verwendet)</translation>
-    </message>
-    <message>
-        <source>SQLite file on this computer</source>
-        <translation>SQLite-Datei auf diesem Computer</translation>
-    </message>
-    <message>
-        <source>PostgreSQL server (several workstations)</source>
-        <translation>PostgreSQL-Server (mehrere Arbeitsplätze)</translation>
-    </message>
-    <message>
-        <source>&amp;Kind:</source>
-        <translation>&amp;Art:</translation>
-    </message>
-    <message>
-        <source>SQLite &amp;file:</source>
-        <translation>SQLite-&amp;Datei:</translation>
-    </message>
-    <message>
-        <source>PostgreSQL &amp;connection:</source>
-        <translation>PostgreSQL-&amp;Verbindung:</translation>
-    </message>
-    <message>
-        <source>&amp;Save the location</source>
-        <translation>Speicherort &amp;speichern</translation>
-    </message>
-    <message>
         <source>Back up the database to</source>
         <translation>Datenbank sichern nach</translation>
     </message>
@@ -445,10 +417,6 @@
     <message>
         <source>Account %1 created.</source>
         <translation>Konto %1 angelegt.</translation>
-    </message>
-    <message>
-        <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation>Gespeichert: Das Dashboard öffnet diese Datenbank beim nächsten Start.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
@@ -575,6 +543,141 @@
     <message>
         <source>&amp;Start the calibration</source>
         <translation>Kalibrierung &amp;starten</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::DatabaseLocationForm</name>
+    <message>
+        <source>Database location (used at the next start)</source>
+        <translation>Speicherort der Datenbank (gilt ab dem nächsten Start)</translation>
+    </message>
+    <message>
+        <source>SQLite file on this computer</source>
+        <translation>SQLite-Datei auf diesem Computer</translation>
+    </message>
+    <message>
+        <source>PostgreSQL server (several workstations)</source>
+        <translation>PostgreSQL-Server (mehrere Arbeitsplätze)</translation>
+    </message>
+    <message>
+        <source>Keep the password in this user&apos;s password file (%1), readable by this user only</source>
+        <translation>Passwort in der Passwortdatei dieses Benutzers speichern (%1), nur für ihn lesbar</translation>
+    </message>
+    <message>
+        <source>&amp;Kind:</source>
+        <translation>&amp;Art:</translation>
+    </message>
+    <message>
+        <source>SQLite &amp;file:</source>
+        <translation>SQLite-&amp;Datei:</translation>
+    </message>
+    <message>
+        <source>&amp;Server:</source>
+        <translation>&amp;Server:</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>P&amp;ort:</translation>
+    </message>
+    <message>
+        <source>Database &amp;name:</source>
+        <translation>Datenbank&amp;name:</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>&amp;Benutzer:</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>&amp;Passwort:</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>Verbindung &amp;testen</translation>
+    </message>
+    <message>
+        <source>S&amp;witch to this database</source>
+        <translation>Zu dieser Datenbank &amp;wechseln</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection held a password: it was removed from the settings. Give the password below and keep it in the password file, or set PGPASSWORD, then test the connection.</source>
+        <translation>Die gespeicherte PostgreSQL-Verbindung enthielt ein Passwort: Es wurde aus den Einstellungen entfernt. Geben Sie das Passwort unten ein und speichern Sie es in der Passwortdatei, oder setzen Sie PGPASSWORD, und testen Sie dann die Verbindung.</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection could not be read and was removed: enter the server again.</source>
+        <translation>Die gespeicherte PostgreSQL-Verbindung war nicht lesbar und wurde entfernt: Geben Sie den Server erneut ein.</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s name or address.</source>
+        <translation>Geben Sie den Namen oder die Adresse des Servers ein.</translation>
+    </message>
+    <message>
+        <source>A server name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Ein Servername enthält keine Leerzeichen, Anführungszeichen, „;“, „=“ oder „/“.</translation>
+    </message>
+    <message>
+        <source>A port is a number from 1 to 65535 (usually 5432).</source>
+        <translation>Ein Port ist eine Zahl von 1 bis 65535 (meist 5432).</translation>
+    </message>
+    <message>
+        <source>Enter the database&apos;s name.</source>
+        <translation>Geben Sie den Namen der Datenbank ein.</translation>
+    </message>
+    <message>
+        <source>A database name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Ein Datenbankname enthält keine Leerzeichen, Anführungszeichen, „;“, „=“ oder „/“.</translation>
+    </message>
+    <message>
+        <source>Enter the user the workstation connects as.</source>
+        <translation>Geben Sie den Benutzer ein, als der sich dieser Arbeitsplatz verbindet.</translation>
+    </message>
+    <message>
+        <source>A user name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Ein Benutzername enthält keine Leerzeichen, Anführungszeichen, „;“, „=“ oder „/“.</translation>
+    </message>
+    <message>
+        <source>A password has no line break.</source>
+        <translation>Ein Passwort enthält keinen Zeilenumbruch.</translation>
+    </message>
+    <message>
+        <source>Enter the password to keep.</source>
+        <translation>Geben Sie das zu speichernde Passwort ein.</translation>
+    </message>
+    <message>
+        <source>Correct the fields marked above.</source>
+        <translation>Korrigieren Sie die oben markierten Felder.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Verbindung mit %1…</translation>
+    </message>
+    <message>
+        <source>The connection failed: %1</source>
+        <translation>Die Verbindung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Connected. The database is empty: the next start sets up a new clinic in it (its first administrator, or the demonstration clinic).</source>
+        <translation>Verbunden. Die Datenbank ist leer: Der nächste Start richtet darin eine neue Klinik ein (ihren ersten Administrator oder die Demonstrationsklinik).</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1: the next start migrates it to version %2, keeping every row. Back it up first.</source>
+        <translation>Verbunden. Die Datenbank hat die Schemaversion %1: Der nächste Start migriert sie auf Version %2 und behält jede Zeile. Sichern Sie sie zuerst.</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1, this build&apos;s.</source>
+        <translation>Verbunden. Die Datenbank hat die Schemaversion %1, die dieser Programmversion.</translation>
+    </message>
+    <message>
+        <source>Test the connection first.</source>
+        <translation>Testen Sie zuerst die Verbindung.</translation>
+    </message>
+    <message>
+        <source>The password could not be kept: %1</source>
+        <translation>Das Passwort konnte nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Saved: the dashboard opens %1 at its next start.</source>
+        <translation>Gespeichert: Das Dashboard öffnet %1 beim nächsten Start.</translation>
     </message>
 </context>
 <context>

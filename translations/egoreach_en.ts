@@ -323,34 +323,6 @@
         <translation>&amp;Check the database</translation>
     </message>
     <message>
-        <source>Database location (used at the next start)</source>
-        <translation>Database location (used at the next start)</translation>
-    </message>
-    <message>
-        <source>SQLite file on this computer</source>
-        <translation>SQLite file on this computer</translation>
-    </message>
-    <message>
-        <source>PostgreSQL server (several workstations)</source>
-        <translation>PostgreSQL server (several workstations)</translation>
-    </message>
-    <message>
-        <source>&amp;Kind:</source>
-        <translation>&amp;Kind:</translation>
-    </message>
-    <message>
-        <source>SQLite &amp;file:</source>
-        <translation>SQLite &amp;file:</translation>
-    </message>
-    <message>
-        <source>PostgreSQL &amp;connection:</source>
-        <translation>PostgreSQL &amp;connection:</translation>
-    </message>
-    <message>
-        <source>&amp;Save the location</source>
-        <translation>&amp;Save the location</translation>
-    </message>
-    <message>
         <source>Back up the database to</source>
         <translation>Back up the database to</translation>
     </message>
@@ -445,10 +417,6 @@
     <message>
         <source>Account %1 created.</source>
         <translation>Account %1 created.</translation>
-    </message>
-    <message>
-        <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation>Saved: the dashboard opens this database at its next start.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
@@ -575,6 +543,141 @@
     <message>
         <source>&amp;Start the calibration</source>
         <translation>&amp;Start the calibration</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::DatabaseLocationForm</name>
+    <message>
+        <source>Database location (used at the next start)</source>
+        <translation>Database location (used at the next start)</translation>
+    </message>
+    <message>
+        <source>SQLite file on this computer</source>
+        <translation>SQLite file on this computer</translation>
+    </message>
+    <message>
+        <source>PostgreSQL server (several workstations)</source>
+        <translation>PostgreSQL server (several workstations)</translation>
+    </message>
+    <message>
+        <source>Keep the password in this user&apos;s password file (%1), readable by this user only</source>
+        <translation>Keep the password in this user&apos;s password file (%1), readable by this user only</translation>
+    </message>
+    <message>
+        <source>&amp;Kind:</source>
+        <translation>&amp;Kind:</translation>
+    </message>
+    <message>
+        <source>SQLite &amp;file:</source>
+        <translation>SQLite &amp;file:</translation>
+    </message>
+    <message>
+        <source>&amp;Server:</source>
+        <translation>&amp;Server:</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>P&amp;ort:</translation>
+    </message>
+    <message>
+        <source>Database &amp;name:</source>
+        <translation>Database &amp;name:</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>&amp;User:</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>&amp;Password:</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Test connection</translation>
+    </message>
+    <message>
+        <source>S&amp;witch to this database</source>
+        <translation>S&amp;witch to this database</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection held a password: it was removed from the settings. Give the password below and keep it in the password file, or set PGPASSWORD, then test the connection.</source>
+        <translation>The stored PostgreSQL connection held a password: it was removed from the settings. Give the password below and keep it in the password file, or set PGPASSWORD, then test the connection.</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection could not be read and was removed: enter the server again.</source>
+        <translation>The stored PostgreSQL connection could not be read and was removed: enter the server again.</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s name or address.</source>
+        <translation>Enter the server&apos;s name or address.</translation>
+    </message>
+    <message>
+        <source>A server name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>A server name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</translation>
+    </message>
+    <message>
+        <source>A port is a number from 1 to 65535 (usually 5432).</source>
+        <translation>A port is a number from 1 to 65535 (usually 5432).</translation>
+    </message>
+    <message>
+        <source>Enter the database&apos;s name.</source>
+        <translation>Enter the database&apos;s name.</translation>
+    </message>
+    <message>
+        <source>A database name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>A database name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</translation>
+    </message>
+    <message>
+        <source>Enter the user the workstation connects as.</source>
+        <translation>Enter the user the workstation connects as.</translation>
+    </message>
+    <message>
+        <source>A user name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>A user name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</translation>
+    </message>
+    <message>
+        <source>A password has no line break.</source>
+        <translation>A password has no line break.</translation>
+    </message>
+    <message>
+        <source>Enter the password to keep.</source>
+        <translation>Enter the password to keep.</translation>
+    </message>
+    <message>
+        <source>Correct the fields marked above.</source>
+        <translation>Correct the fields marked above.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Connecting to %1…</translation>
+    </message>
+    <message>
+        <source>The connection failed: %1</source>
+        <translation>The connection failed: %1</translation>
+    </message>
+    <message>
+        <source>Connected. The database is empty: the next start sets up a new clinic in it (its first administrator, or the demonstration clinic).</source>
+        <translation>Connected. The database is empty: the next start sets up a new clinic in it (its first administrator, or the demonstration clinic).</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1: the next start migrates it to version %2, keeping every row. Back it up first.</source>
+        <translation>Connected. The database is at schema version %1: the next start migrates it to version %2, keeping every row. Back it up first.</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1, this build&apos;s.</source>
+        <translation>Connected. The database is at schema version %1, this build&apos;s.</translation>
+    </message>
+    <message>
+        <source>Test the connection first.</source>
+        <translation>Test the connection first.</translation>
+    </message>
+    <message>
+        <source>The password could not be kept: %1</source>
+        <translation>The password could not be kept: %1</translation>
+    </message>
+    <message>
+        <source>Saved: the dashboard opens %1 at its next start.</source>
+        <translation>Saved: the dashboard opens %1 at its next start.</translation>
     </message>
 </context>
 <context>

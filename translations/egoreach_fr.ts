@@ -323,34 +323,6 @@
         <translation>&amp;Vérifier la base</translation>
     </message>
     <message>
-        <source>Database location (used at the next start)</source>
-        <translation>Emplacement de la base (utilisé au prochain démarrage)</translation>
-    </message>
-    <message>
-        <source>SQLite file on this computer</source>
-        <translation>Fichier SQLite sur cet ordinateur</translation>
-    </message>
-    <message>
-        <source>PostgreSQL server (several workstations)</source>
-        <translation>Serveur PostgreSQL (plusieurs postes)</translation>
-    </message>
-    <message>
-        <source>&amp;Kind:</source>
-        <translation>&amp;Type :</translation>
-    </message>
-    <message>
-        <source>SQLite &amp;file:</source>
-        <translation>&amp;Fichier SQLite :</translation>
-    </message>
-    <message>
-        <source>PostgreSQL &amp;connection:</source>
-        <translation>&amp;Connexion PostgreSQL :</translation>
-    </message>
-    <message>
-        <source>&amp;Save the location</source>
-        <translation>&amp;Enregistrer l’emplacement</translation>
-    </message>
-    <message>
         <source>Back up the database to</source>
         <translation>Sauvegarder la base dans</translation>
     </message>
@@ -445,10 +417,6 @@
     <message>
         <source>Account %1 created.</source>
         <translation>Compte %1 créé.</translation>
-    </message>
-    <message>
-        <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation>Enregistré : le tableau de bord ouvrira cette base au prochain démarrage.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
@@ -575,6 +543,141 @@
     <message>
         <source>&amp;Start the calibration</source>
         <translation>&amp;Démarrer la calibration</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::DatabaseLocationForm</name>
+    <message>
+        <source>Database location (used at the next start)</source>
+        <translation>Emplacement de la base (utilisé au prochain démarrage)</translation>
+    </message>
+    <message>
+        <source>SQLite file on this computer</source>
+        <translation>Fichier SQLite sur cet ordinateur</translation>
+    </message>
+    <message>
+        <source>PostgreSQL server (several workstations)</source>
+        <translation>Serveur PostgreSQL (plusieurs postes)</translation>
+    </message>
+    <message>
+        <source>Keep the password in this user&apos;s password file (%1), readable by this user only</source>
+        <translation>Garder le mot de passe dans le fichier de mots de passe de cet utilisateur (%1), lisible par lui seul</translation>
+    </message>
+    <message>
+        <source>&amp;Kind:</source>
+        <translation>&amp;Type :</translation>
+    </message>
+    <message>
+        <source>SQLite &amp;file:</source>
+        <translation>&amp;Fichier SQLite :</translation>
+    </message>
+    <message>
+        <source>&amp;Server:</source>
+        <translation>&amp;Serveur :</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>P&amp;ort :</translation>
+    </message>
+    <message>
+        <source>Database &amp;name:</source>
+        <translation>&amp;Nom de la base :</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>&amp;Utilisateur :</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>Mot de &amp;passe :</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Tester la connexion</translation>
+    </message>
+    <message>
+        <source>S&amp;witch to this database</source>
+        <translation>&amp;Passer à cette base</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection held a password: it was removed from the settings. Give the password below and keep it in the password file, or set PGPASSWORD, then test the connection.</source>
+        <translation>La connexion PostgreSQL enregistrée contenait un mot de passe : il a été retiré des réglages. Indiquez le mot de passe ci-dessous et gardez-le dans le fichier de mots de passe, ou définissez PGPASSWORD, puis testez la connexion.</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection could not be read and was removed: enter the server again.</source>
+        <translation>La connexion PostgreSQL enregistrée était illisible et a été retirée : saisissez de nouveau le serveur.</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s name or address.</source>
+        <translation>Saisissez le nom ou l’adresse du serveur.</translation>
+    </message>
+    <message>
+        <source>A server name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nom de serveur n’a ni espace, ni guillemet, ni « ; », « = » ou « / ».</translation>
+    </message>
+    <message>
+        <source>A port is a number from 1 to 65535 (usually 5432).</source>
+        <translation>Un port est un nombre de 1 à 65535 (en général 5432).</translation>
+    </message>
+    <message>
+        <source>Enter the database&apos;s name.</source>
+        <translation>Saisissez le nom de la base.</translation>
+    </message>
+    <message>
+        <source>A database name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nom de base n’a ni espace, ni guillemet, ni « ; », « = » ou « / ».</translation>
+    </message>
+    <message>
+        <source>Enter the user the workstation connects as.</source>
+        <translation>Saisissez l’utilisateur sous lequel ce poste se connecte.</translation>
+    </message>
+    <message>
+        <source>A user name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nom d’utilisateur n’a ni espace, ni guillemet, ni « ; », « = » ou « / ».</translation>
+    </message>
+    <message>
+        <source>A password has no line break.</source>
+        <translation>Un mot de passe n’a pas de saut de ligne.</translation>
+    </message>
+    <message>
+        <source>Enter the password to keep.</source>
+        <translation>Saisissez le mot de passe à garder.</translation>
+    </message>
+    <message>
+        <source>Correct the fields marked above.</source>
+        <translation>Corrigez les champs signalés ci-dessus.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Connexion à %1…</translation>
+    </message>
+    <message>
+        <source>The connection failed: %1</source>
+        <translation>La connexion a échoué : %1</translation>
+    </message>
+    <message>
+        <source>Connected. The database is empty: the next start sets up a new clinic in it (its first administrator, or the demonstration clinic).</source>
+        <translation>Connecté. La base est vide : le prochain démarrage y crée une nouvelle clinique (son premier administrateur, ou la clinique de démonstration).</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1: the next start migrates it to version %2, keeping every row. Back it up first.</source>
+        <translation>Connecté. La base est à la version de schéma %1 : le prochain démarrage la migre vers la version %2 en gardant chaque ligne. Sauvegardez-la d’abord.</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1, this build&apos;s.</source>
+        <translation>Connecté. La base est à la version de schéma %1, celle de cette version du logiciel.</translation>
+    </message>
+    <message>
+        <source>Test the connection first.</source>
+        <translation>Testez d’abord la connexion.</translation>
+    </message>
+    <message>
+        <source>The password could not be kept: %1</source>
+        <translation>Le mot de passe n’a pas pu être gardé : %1</translation>
+    </message>
+    <message>
+        <source>Saved: the dashboard opens %1 at its next start.</source>
+        <translation>Enregistré : le tableau de bord ouvre %1 à son prochain démarrage.</translation>
     </message>
 </context>
 <context>

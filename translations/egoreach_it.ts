@@ -323,34 +323,6 @@
         <translation>&amp;Verifica il database</translation>
     </message>
     <message>
-        <source>Database location (used at the next start)</source>
-        <translation>Posizione del database (usata al prossimo avvio)</translation>
-    </message>
-    <message>
-        <source>SQLite file on this computer</source>
-        <translation>File SQLite su questo computer</translation>
-    </message>
-    <message>
-        <source>PostgreSQL server (several workstations)</source>
-        <translation>Server PostgreSQL (più postazioni)</translation>
-    </message>
-    <message>
-        <source>&amp;Kind:</source>
-        <translation>&amp;Tipo:</translation>
-    </message>
-    <message>
-        <source>SQLite &amp;file:</source>
-        <translation>&amp;File SQLite:</translation>
-    </message>
-    <message>
-        <source>PostgreSQL &amp;connection:</source>
-        <translation>&amp;Connessione PostgreSQL:</translation>
-    </message>
-    <message>
-        <source>&amp;Save the location</source>
-        <translation>&amp;Salva la posizione</translation>
-    </message>
-    <message>
         <source>Back up the database to</source>
         <translation>Salva il backup del database in</translation>
     </message>
@@ -445,10 +417,6 @@
     <message>
         <source>Account %1 created.</source>
         <translation>Account %1 creato.</translation>
-    </message>
-    <message>
-        <source>Saved: the dashboard opens this database at its next start.</source>
-        <translation>Salvato: il cruscotto aprirà questo database al prossimo avvio.</translation>
     </message>
     <message>
         <source>Backing up the database…</source>
@@ -575,6 +543,141 @@
     <message>
         <source>&amp;Start the calibration</source>
         <translation>&amp;Avvia la calibrazione</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::DatabaseLocationForm</name>
+    <message>
+        <source>Database location (used at the next start)</source>
+        <translation>Posizione del database (usata al prossimo avvio)</translation>
+    </message>
+    <message>
+        <source>SQLite file on this computer</source>
+        <translation>File SQLite su questo computer</translation>
+    </message>
+    <message>
+        <source>PostgreSQL server (several workstations)</source>
+        <translation>Server PostgreSQL (più postazioni)</translation>
+    </message>
+    <message>
+        <source>Keep the password in this user&apos;s password file (%1), readable by this user only</source>
+        <translation>Conservare la password nel file delle password di questo utente (%1), leggibile solo da lui</translation>
+    </message>
+    <message>
+        <source>&amp;Kind:</source>
+        <translation>&amp;Tipo:</translation>
+    </message>
+    <message>
+        <source>SQLite &amp;file:</source>
+        <translation>&amp;File SQLite:</translation>
+    </message>
+    <message>
+        <source>&amp;Server:</source>
+        <translation>&amp;Server:</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>P&amp;orta:</translation>
+    </message>
+    <message>
+        <source>Database &amp;name:</source>
+        <translation>&amp;Nome del database:</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>&amp;Utente:</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>&amp;Password:</translation>
+    </message>
+    <message>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Prova la connessione</translation>
+    </message>
+    <message>
+        <source>S&amp;witch to this database</source>
+        <translation>Pa&amp;ssa a questo database</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection held a password: it was removed from the settings. Give the password below and keep it in the password file, or set PGPASSWORD, then test the connection.</source>
+        <translation>La connessione PostgreSQL salvata conteneva una password: è stata rimossa dalle impostazioni. Inserite la password qui sotto e conservatela nel file delle password, oppure impostate PGPASSWORD, poi provate la connessione.</translation>
+    </message>
+    <message>
+        <source>The stored PostgreSQL connection could not be read and was removed: enter the server again.</source>
+        <translation>La connessione PostgreSQL salvata non era leggibile ed è stata rimossa: inserite di nuovo il server.</translation>
+    </message>
+    <message>
+        <source>Enter the server&apos;s name or address.</source>
+        <translation>Inserite il nome o l’indirizzo del server.</translation>
+    </message>
+    <message>
+        <source>A server name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nome di server non ha spazi, virgolette, «;», «=» o «/».</translation>
+    </message>
+    <message>
+        <source>A port is a number from 1 to 65535 (usually 5432).</source>
+        <translation>Una porta è un numero da 1 a 65535 (di solito 5432).</translation>
+    </message>
+    <message>
+        <source>Enter the database&apos;s name.</source>
+        <translation>Inserite il nome del database.</translation>
+    </message>
+    <message>
+        <source>A database name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nome di database non ha spazi, virgolette, «;», «=» o «/».</translation>
+    </message>
+    <message>
+        <source>Enter the user the workstation connects as.</source>
+        <translation>Inserite l’utente con cui questa postazione si connette.</translation>
+    </message>
+    <message>
+        <source>A user name has no spaces, quotes, &apos;;&apos;, &apos;=&apos; or &apos;/&apos;.</source>
+        <translation>Un nome utente non ha spazi, virgolette, «;», «=» o «/».</translation>
+    </message>
+    <message>
+        <source>A password has no line break.</source>
+        <translation>Una password non ha interruzioni di riga.</translation>
+    </message>
+    <message>
+        <source>Enter the password to keep.</source>
+        <translation>Inserite la password da conservare.</translation>
+    </message>
+    <message>
+        <source>Correct the fields marked above.</source>
+        <translation>Correggete i campi segnalati sopra.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Connessione a %1…</translation>
+    </message>
+    <message>
+        <source>The connection failed: %1</source>
+        <translation>La connessione non è riuscita: %1</translation>
+    </message>
+    <message>
+        <source>Connected. The database is empty: the next start sets up a new clinic in it (its first administrator, or the demonstration clinic).</source>
+        <translation>Connesso. Il database è vuoto: il prossimo avvio vi crea una nuova clinica (il suo primo amministratore, o la clinica dimostrativa).</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1: the next start migrates it to version %2, keeping every row. Back it up first.</source>
+        <translation>Connesso. Il database è alla versione di schema %1: il prossimo avvio lo migra alla versione %2 conservando ogni riga. Fatene prima un backup.</translation>
+    </message>
+    <message>
+        <source>Connected. The database is at schema version %1, this build&apos;s.</source>
+        <translation>Connesso. Il database è alla versione di schema %1, quella di questa versione del programma.</translation>
+    </message>
+    <message>
+        <source>Test the connection first.</source>
+        <translation>Provate prima la connessione.</translation>
+    </message>
+    <message>
+        <source>The password could not be kept: %1</source>
+        <translation>Non è stato possibile conservare la password: %1</translation>
+    </message>
+    <message>
+        <source>Saved: the dashboard opens %1 at its next start.</source>
+        <translation>Salvato: la dashboard apre %1 al prossimo avvio.</translation>
     </message>
 </context>
 <context>

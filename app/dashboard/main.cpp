@@ -1,7 +1,9 @@
 // egoreach: the therapist dashboard (SPEC section 8).
-//   egoreach [--db PATH] [--screenshot FILE.png [--page NAME]]
+//   egoreach [--db PATH|postgresql://user@host:port/database] [--screenshot FILE.png
+//            [--page NAME]]
 // Without --db it opens the database of the settings, by default the file in the user's
-// data folder; when that file does not exist, the first-run dialog creates it.
+// data folder; when that file does not exist, or the server's database is empty, the
+// first-run dialog sets up the clinic in it.
 
 #include <cstdio>
 #include <filesystem>
@@ -14,8 +16,10 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QPixmap>
+#include <QTabWidget>
 #include <QTranslator>
 
+#include "admin/admin_page.h"
 #include "admin/restore_backup.h"
 #include "common/display_text.h"
 #include "egoreach/db/accounts.h"
@@ -67,6 +71,9 @@ std::optional<db::Principal> first_account(const db::Database& database, db::Rol
   return std::nullopt;
 }
 
+// The administration's tabs: accounts, audit log, database.
+constexpr int kAdminDatabaseTab = 2;
+
 int screenshot(const db::DatabaseLocation& location, const QString& file, const QString& page,
                const QString& play) {
   db::OpenOptions options;
@@ -75,18 +82,22 @@ int screenshot(const db::DatabaseLocation& location, const QString& file, const 
   if (!database)
     return fail(ui::qs(database.error()));
   // Administration is an administrator's page; every other one is shown as a therapist.
-  const db::Role role =
-      page == QStringLiteral("admin") ? db::Role::kAdministrator : db::Role::kTherapist;
+  // admin-database: its Database tab (backup, restore, check, the database location).
+  const bool database_tab = page == QStringLiteral("admin-database");
+  const db::Role role = page == QStringLiteral("admin") || database_tab ? db::Role::kAdministrator
+                                                                        : db::Role::kTherapist;
   auto who = first_account(database.value(), role);
   if (!who)
     return fail(QStringLiteral("%1 has no %2 account")
                     .arg(ui::qs(location.describe()), ui::qs(std::string(db::role_name(role)))));
   ui::MainWindow window({&database.value(), *who, play}, db::PasswordCost::interactive());
-  if (!window.show_page(page))
+  if (database_tab && window.show_page(QStringLiteral("admin"))) {
+    window.admin_page()->findChild<QTabWidget*>()->setCurrentIndex(kAdminDatabaseTab);
+  } else if (!window.show_page(page))
     return fail(
         QStringLiteral("--page %1: no such page here (patients, patient, calibration, program, "
-                       "progress, session, questionnaires, admin; patient pages need "
-                       "a patient, session a session)")
+                       "progress, session, questionnaires, admin, admin-database; patient pages "
+                       "need a patient, session a session)")
             .arg(page),
         2);
   window.show();
@@ -111,7 +122,9 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("The EgoReach therapist dashboard"));
   parser.addHelpOption();
-  const QCommandLineOption db_option(QStringLiteral("db"), QStringLiteral("SQLite database file"),
+  const QCommandLineOption db_option(QStringLiteral("db"),
+                                     QStringLiteral("SQLite database file, or "
+                                                    "postgresql://user@host:port/database"),
                                      QStringLiteral("PATH"));
   const QCommandLineOption shot_option(QStringLiteral("screenshot"),
                                        QStringLiteral("render a page to FILE.png and exit"),
@@ -124,20 +137,27 @@ int main(int argc, char** argv) {
   if (parser.isSet(page_option) && !parser.isSet(shot_option))
     return fail(QStringLiteral("--page goes with --screenshot"), 2);
 
-  const db::DatabaseLocation location =
-      parser.isSet(db_option)
-          ? db::DatabaseLocation::sqlite(
-                QDir::current().absoluteFilePath(parser.value(db_option)).toStdString())
-          : settings.database_location();
+  db::DatabaseLocation location = settings.database_location();
+  if (parser.isSet(db_option)) {
+    auto given = db::DatabaseLocation::from_argument(parser.value(db_option).toStdString());
+    if (!given)
+      return fail(ui::qs(given.error()), 2);
+    location = given.value();
+    if (location.backend == db::Backend::kSqlite)
+      location.sqlite_path =
+          QDir::current().absoluteFilePath(parser.value(db_option)).toStdString();
+  }
   const QString play = QDir(QCoreApplication::applicationDirPath())
                            .absoluteFilePath(QStringLiteral("egoreach-play"));
   if (parser.isSet(shot_option))
     return screenshot(location, parser.value(shot_option), parser.value(page_option), play);
 
   const db::PasswordCost cost = db::PasswordCost::interactive();
-  if (location.backend == db::Backend::kSqlite && !std::filesystem::exists(location.sqlite_path)) {
-    std::filesystem::create_directories(std::filesystem::path(location.sqlite_path).parent_path());
-    ui::FirstRunDialog first(ui::qs(location.sqlite_path), cost);
+  if (ui::needs_first_run(location)) {
+    if (location.backend == db::Backend::kSqlite)
+      std::filesystem::create_directories(
+          std::filesystem::path(location.sqlite_path).parent_path());
+    ui::FirstRunDialog first(location, cost);
     if (first.exec() != QDialog::Accepted)
       return 0;
   }

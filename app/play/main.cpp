@@ -10,6 +10,8 @@
 // --session ID plays the session the dashboard planned (its trials and gain; JSON progress
 // lines, session/progress_lines.h). SIGTERM or SIGINT stops the session at the next frame:
 // the trial under way is dropped, the committed ones kept, the session ends 'stopped'.
+// --db is a file or a PostgreSQL server, postgresql://user@host:port/database (the
+// password from PGPASSWORD or libpq's password file, never on the command line).
 // Exit status: 0 completed, 1 an error (refused, or the session aborted or interrupted),
 // 2 a usage error, 3 stopped on request.
 
@@ -128,7 +130,10 @@ int main(int argc, char** argv) {
 
   db::OpenOptions open;
   open.create_if_missing = false;
-  auto database = db::Database::open(db::DatabaseLocation::sqlite(*args.value("db")), open);
+  auto location = db::DatabaseLocation::from_argument(*args.value("db"));
+  if (!location)
+    return fail(location.error(), 2);
+  auto database = db::Database::open(location.value(), open);
   if (!database)
     return fail(database.error());
   const db::Principal who = db::Principal::local_operator();

@@ -1,6 +1,7 @@
 #include "egoreach/db/database_location.h"
 
 #include <cstdlib>
+#include <optional>
 
 #include <QCoreApplication>
 #include <QStandardPaths>
@@ -22,13 +23,14 @@ DatabaseLocation DatabaseLocation::postgres(std::string conninfo) {
 }
 
 Result<DatabaseLocation> DatabaseLocation::from_argument(const std::string& text) {
-  std::string rest;
+  std::optional<std::string> address;
   for (const char* scheme : {"postgresql://", "postgres://"}) {
     if (text.starts_with(scheme))
-      rest = text.substr(std::string(scheme).size());
+      address = text.substr(std::string(scheme).size());
   }
-  if (rest.empty())
+  if (!address)
     return sqlite(text);
+  const std::string& rest = *address;
   const auto bad = [&](const std::string& why) {
     return make_error("--db " + text + ": " + why +
                       " (expected postgresql://user@host:port/database)");

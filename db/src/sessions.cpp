@@ -78,6 +78,45 @@ Result<std::int64_t> leave_planned(const Database& db, std::int64_t session_id, 
   return patient;
 }
 
+// A kiosk may not cancel, so a session it planned that no game claimed (the game did not
+// start, the kiosk was closed) would stay planned for ever: its next plan of the same
+// game and program takes that session again, with the plan decided now (trials, gain and
+// why, planned time). Gives the session's id, or 0 when there is none to take.
+Result<std::int64_t> replan_kiosk_session(const Database& db, const Principal& who,
+                                          const SessionPlanRequest& request,
+                                          std::optional<std::int64_t> at_ms,
+                                          const std::string& where) {
+  std::vector<QVariant> args{QVariant(static_cast<qlonglong>(request.patient_id)),
+                             detail::qs(request.game), detail::qs(who.describe())};
+  std::string program = " AND program_id IS NULL";
+  if (request.program_id) {
+    program = " AND program_id = ?";
+    args.push_back(QVariant(static_cast<qlonglong>(*request.program_id)));
+  }
+  auto found = detail::run(db,
+                           "SELECT id FROM sessions WHERE patient_id = ? AND game = ? AND "
+                           "started_by = ? AND status = 'planned'" +
+                               program + " ORDER BY id DESC LIMIT 1",
+                           args, where);
+  if (!found)
+    return make_error(found.error());
+  if (!found.value().next())
+    return std::int64_t{0};
+  const std::int64_t id = found.value().value(0).toLongLong();
+  found.value().finish();
+  auto q = detail::run(db,
+                       "UPDATE sessions SET planned_trials = ?, gain_db = ?, gain_policy = ?, "
+                       "gain_reason = ?, started_at_ms = ? WHERE id = ? AND status = 'planned'",
+                       {QVariant(request.trials), QVariant(request.gain_db),
+                        detail::qs(request.gain_policy), detail::qs(request.gain_reason),
+                        QVariant(static_cast<qlonglong>(at_ms ? *at_ms : detail::now_ms())),
+                        QVariant(static_cast<qlonglong>(id))},
+                       where);
+  if (!q)
+    return make_error(q.error());
+  return id;
+}
+
 Result<std::vector<std::int64_t>> active_sessions(const Database& db) {
   auto q = detail::run(db, "SELECT id FROM sessions WHERE status = 'active' ORDER BY id", {},
                        "table sessions: find active");
@@ -224,6 +263,22 @@ Result<std::int64_t> SessionRepository::plan(const Principal& who,
   if (Status s = check_request(who, request.patient_id, request.program_id, request.game, where);
       !s)
     return make_error(s.error());
+  if (who.role == Role::kPatientKiosk) {
+    auto reused = replan_kiosk_session(db_, who, request, at_ms, where);
+    if (!reused)
+      return make_error(reused.error());
+    if (reused.value() > 0) {
+      if (Status s =
+              AuditLog(db_).append(who, "update", "sessions", reused.value(), request.patient_id,
+                                   "planned again: game '" + request.game + "', " +
+                                       std::to_string(request.trials) + " trials");
+          !s)
+        return make_error(s.error());
+      if (Status s = tx.value().commit(); !s)
+        return make_error(s.error());
+      return reused.value();
+    }
+  }
   auto id = detail::insert_returning_id(
       db_,
       "INSERT INTO sessions (patient_id, program_id, game, started_by, started_at_ms, status, "

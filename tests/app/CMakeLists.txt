@@ -9,7 +9,8 @@ if(EGOREACH_QEMU_X86_64 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(test_cli_motion PRIVATE
     EGOREACH_QEMU_X86_64="${EGOREACH_QEMU_X86_64}")
 endif()
-egoreach_add_test(test_cli_db SOURCES test_cli_db.cpp LIBRARIES egoreach::db LABEL app)
+egoreach_add_test(test_cli_db SOURCES test_cli_db.cpp
+  LIBRARIES egoreach::db egoreach_db_test_support LABEL app)
 add_dependencies(test_cli_db egoreach-cli)
 egoreach_add_test(test_cli_db_safety SOURCES test_cli_db_safety.cpp
   LIBRARIES egoreach::db egoreach_db_test_support LABEL app)

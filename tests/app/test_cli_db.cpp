@@ -1,5 +1,7 @@
 // egoreach-cli db / patients / export / demo (SPEC section 8), run as a real process:
-// outputs, exit statuses, clear errors, and files that are either complete or absent.
+// outputs, exit statuses, clear errors, and files that are either complete or absent. Read
+// commands refuse a database at an older schema version (named, with both versions) and
+// leave it untouched until `db init` migrated it; --db takes a PostgreSQL server's address.
 #include <QtTest>
 
 #include <QDir>
@@ -10,6 +12,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "db_test_support.h"
 #include "egoreach/db/schema.h"
 
 class TestCliDb : public QObject {
@@ -23,6 +26,8 @@ class TestCliDb : public QObject {
   void export_csv_and_fhir();
   void export_errors_write_nothing();
   void usage_errors();
+  void read_commands_refuse_an_older_schema_until_migrated();
+  void the_commands_take_a_postgresql_server();
 
  private:
   struct Run {
@@ -219,6 +224,77 @@ void TestCliDb::usage_errors() {
   r = cli({QStringLiteral("export"), QStringLiteral("--db"), demo_db_});
   QCOMPARE(r.code, 2);
   QVERIFY(r.err.contains(QStringLiteral("missing option --patient")));
+}
+
+void TestCliDb::read_commands_refuse_an_older_schema_until_migrated() {
+  using namespace egoreach::db;
+  for (int version : {3, 7, 9}) {
+    const QString db = path(("v" + std::to_string(version) + ".sqlite").c_str());
+    {
+      OpenOptions old;
+      old.target_version = version;
+      auto opened = Database::open(DatabaseLocation::sqlite(db.toStdString()), old);
+      QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
+      testing::insert_old_patient(opened.value(), "OLD" + std::to_string(version));
+    }
+    const auto before = testing::database_digests(db.toStdString());
+    const QString out = path("old-export.csv");
+    const QList<QStringList> reads = {
+        {QStringLiteral("patients"), QStringLiteral("list"), QStringLiteral("--db"), db},
+        {QStringLiteral("export"), QStringLiteral("--db"), db, QStringLiteral("--patient"),
+         QStringLiteral("1"), QStringLiteral("--format"), QStringLiteral("csv"),
+         QStringLiteral("--out"), out},
+    };
+    for (const QStringList& args : reads) {
+      const Run r = cli(args);
+      QVERIFY2(r.code == 1, qPrintable(args.front() + r.err));
+      QVERIFY2(r.err.contains(db + QStringLiteral(": schema version %1, older than this build's %2")
+                                       .arg(version)
+                                       .arg(latest_schema_version())),
+               qPrintable(r.err));
+      QVERIFY2(r.err.contains(QStringLiteral("egoreach-cli db init --db ") + db),
+               qPrintable(r.err));
+      QVERIFY(r.out.isEmpty());
+    }
+    QVERIFY(!QFile::exists(out));
+    QCOMPARE(testing::database_digests(db.toStdString()), before);
+    // Migrated once, read as any other.
+    QCOMPARE(cli({QStringLiteral("db"), QStringLiteral("init"), QStringLiteral("--db"), db}).code,
+             0);
+    const Run listed =
+        cli({QStringLiteral("patients"), QStringLiteral("list"), QStringLiteral("--db"), db});
+    QVERIFY2(listed.code == 0, qPrintable(listed.err));
+    QVERIFY2(listed.out.startsWith(QStringLiteral("1\tOLD%1").arg(version)),
+             qPrintable(listed.out));
+  }
+}
+
+void TestCliDb::the_commands_take_a_postgresql_server() {
+  using namespace egoreach::db;
+  // A password in the address is refused, and not repeated.
+  const Run secret =
+      cli({QStringLiteral("patients"), QStringLiteral("list"), QStringLiteral("--db"),
+           QStringLiteral("postgresql://u:Cli-Secret-3@127.0.0.1:1/d")});
+  QCOMPARE(secret.code, 1);
+  QVERIFY2(secret.err.contains(QStringLiteral("PGPASSWORD")), qPrintable(secret.err));
+  QVERIFY(!secret.err.contains(QStringLiteral("Cli-Secret-3")));
+  testing::ScratchDatabase server(Backend::kPostgres);
+  EGOREACH_REQUIRE_BACKEND(server);
+  const QString address = QString::fromStdString(server.location().argument());
+  QVERIFY(address.startsWith(QStringLiteral("postgresql://")));
+  Run r = cli({QStringLiteral("db"), QStringLiteral("init"), QStringLiteral("--db"), address});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  QVERIFY2(r.out.contains(QStringLiteral("schema version %1").arg(latest_schema_version())),
+           qPrintable(r.out));
+  r = cli({QStringLiteral("demo"), QStringLiteral("--db"), address});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  r = cli({QStringLiteral("patients"), QStringLiteral("list"), QStringLiteral("--db"), address});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  const Run on_file =
+      cli({QStringLiteral("patients"), QStringLiteral("list"), QStringLiteral("--db"), demo_db_});
+  // The same demonstration clinic as on a file: the same patients.
+  QCOMPARE(r.out.split(QLatin1Char('\n')).size(), on_file.out.split(QLatin1Char('\n')).size());
+  QVERIFY(r.out.split(QLatin1Char('\n')).size() > 2);
 }
 
 QTEST_GUILESS_MAIN(TestCliDb)

@@ -24,7 +24,7 @@ egoreach_target_warnings(egoreach_db_test_worker)
 foreach(unit schema accounts roles audit repositories motion_format motion_migration
         motion_bvh_export recording_writer backup csv_export fhir_export crash_safety
         two_processes row_checksums read_only_open restore planned_sessions
-        instrument_definitions database_location)
+        instrument_definitions database_location pg_password_file)
   egoreach_add_test(test_db_${unit} SOURCES test_${unit}.cpp
     LIBRARIES egoreach::db egoreach_db_test_support LABEL db)
 endforeach()

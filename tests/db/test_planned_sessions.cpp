@@ -31,6 +31,8 @@ class TestPlannedSessions : public QObject {
   void cancel_only_what_was_never_claimed_data() { backends_data(); }
   void roles_hold_in_the_data_layer();
   void roles_hold_in_the_data_layer_data() { backends_data(); }
+  void a_kiosk_plans_again_its_own_unclaimed_session();
+  void a_kiosk_plans_again_its_own_unclaimed_session_data() { backends_data(); }
   void two_processes_racing_claim_each_session_once();
   void migration_keeps_every_row_of_a_populated_version_7();
   void migration_keeps_every_row_of_a_populated_version_7_data() { backends_data(); }
@@ -259,6 +261,61 @@ void TestPlannedSessions::roles_hold_in_the_data_layer() {
   QSqlQuery q(db.value().connection());
   QVERIFY(q.exec(QStringLiteral("SELECT count(*) FROM sessions")) && q.next());
   QCOMPARE(q.value(0).toInt(), 2);
+}
+
+void TestPlannedSessions::a_kiosk_plans_again_its_own_unclaimed_session() {
+  QFETCH(int, backend);
+  ScratchDatabase scratch(static_cast<Backend>(backend));
+  EGOREACH_REQUIRE_BACKEND(scratch);
+  auto db = Database::open(scratch.location());
+  QVERIFY(db.ok());
+  PatientRepository patients(db.value());
+  const std::int64_t mine = patients.create(therapist(), patient_named("PL-5")).value();
+  ProgramRepository programs(db.value());
+  const std::int64_t program =
+      programs.create(therapist(), program_with(mine, {"reaching", "self-touch"})).value();
+  SessionRepository sessions(db.value());
+  auto first = sessions.plan(kiosk(mine), request_for(mine, program), 1000);
+  QVERIFY2(first.ok(), first.ok() ? "" : first.error().c_str());
+  // No game claimed it: the next start takes the same session, with the plan decided now.
+  SessionPlanRequest later = request_for(mine, program);
+  later.trials = 7;
+  later.gain_db = -2.5;
+  later.gain_reason = "decided again";
+  auto second = sessions.plan(kiosk(mine), later, 5000);
+  QVERIFY(second.ok());
+  QCOMPARE(second.value(), first.value());
+  const Session replanned = sessions.get(therapist(), first.value()).value();
+  QCOMPARE(replanned.status, SessionStatus::kPlanned);
+  QCOMPARE(replanned.planned_trials, std::optional<int>(7));
+  QCOMPARE(replanned.gain_db, std::optional<double>(-2.5));
+  QCOMPARE(replanned.gain_reason, std::string("decided again"));
+  QCOMPARE(replanned.started_at_ms, std::int64_t{5000});
+  QCOMPARE(replanned.started_by, kiosk(mine).describe());
+  // Another game, a staff plan, a claimed session: each a session of its own.
+  auto other_game = sessions.plan(kiosk(mine), request_for(mine, program, "self-touch"));
+  QVERIFY(other_game.ok());
+  QVERIFY(other_game.value() != first.value());
+  auto staff = sessions.plan(therapist(), request_for(mine, program));
+  QVERIFY(staff.ok());
+  QVERIFY(staff.value() != first.value());
+  QVERIFY(sessions.plan(therapist(), request_for(mine, program)).value() != staff.value());
+  auto claimed = sessions.claim(kiosk(mine), first.value());
+  QVERIFY(claimed.ok());
+  auto after_claim = sessions.plan(kiosk(mine), request_for(mine, program));
+  QVERIFY(after_claim.ok());
+  QVERIFY(after_claim.value() != first.value());
+  QCOMPARE(sessions.get(therapist(), first.value()).value().status, SessionStatus::kActive);
+  // Every plan is in the audit log, the second one as planned again.
+  QSqlQuery q(db.value().connection());
+  QVERIFY(q.exec(QStringLiteral("SELECT count(*) FROM audit_log WHERE table_name = 'sessions' "
+                                "AND row_id = %1 AND details LIKE 'planned again%'")
+                     .arg(first.value())) &&
+          q.next());
+  QCOMPARE(q.value(0).toInt(), 1);
+  QVERIFY(q.exec(QStringLiteral("SELECT count(*) FROM sessions WHERE status = 'planned'")) &&
+          q.next());
+  QCOMPARE(q.value(0).toInt(), 4);  // other game, two staff plans, after the claim
 }
 
 void TestPlannedSessions::two_processes_racing_claim_each_session_once() {

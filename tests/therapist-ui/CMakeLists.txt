@@ -12,6 +12,10 @@ foreach(unit login patients calibration programs progress kiosk admin accessibil
   egoreach_add_test(test_ui_${unit} SOURCES test_ui_${unit}.cpp
     LIBRARIES egoreach_ui_test_support XVFB LABEL ui)
 endforeach()
+# The dashboard on the PostgreSQL test server (skipped without EGOREACH_TEST_PGSQL).
+egoreach_add_test(test_ui_postgresql SOURCES test_ui_postgresql.cpp
+  LIBRARIES egoreach_ui_test_support egoreach_db_test_support XVFB LABEL ui)
+add_dependencies(test_ui_postgresql egoreach-play)
 target_compile_definitions(test_ui_translations PRIVATE
   EGOREACH_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 foreach(t test_ui_workflow test_ui_calibration test_ui_kiosk test_ui_accessibility

@@ -124,7 +124,9 @@ class TestUiAccessibility : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&form));
     check_named_and_reachable(&form, QStringLiteral("patient form"));
     QTemporaryDir dir;
-    FirstRunDialog first(dir.path() + QStringLiteral("/x.sqlite"), TestClinic::cost());
+    FirstRunDialog first(
+        db::DatabaseLocation::sqlite((dir.path() + QStringLiteral("/x.sqlite")).toStdString()),
+        TestClinic::cost());
     first.show();
     QVERIFY(QTest::qWaitForWindowExposed(&first));
     check_named_and_reachable(&first, QStringLiteral("first run"));

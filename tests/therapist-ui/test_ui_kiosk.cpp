@@ -1,5 +1,6 @@
 // The patient kiosk: only the prescribed session can be started; no therapist function is
-// reachable, through the window or through the data layer.
+// reachable, through the window or through the data layer. A session the kiosk planned
+// that no game claimed is planned again at the next start, not left behind.
 
 #include <QAction>
 #include <QMenu>
@@ -32,6 +33,20 @@ using namespace egoreach;
 using namespace egoreach::ui;
 using egoreach::ui::testing::TestClinic;
 
+namespace {
+
+// An active program of the reaching game for the clinic's patient.
+bool prescribe_reaching(const TestClinic& clinic, const char* name, int trials) {
+  db::ProgramData program;
+  program.patient_id = clinic.patient_id;
+  program.name = name;
+  program.games = {"reaching"};
+  program.trials_per_session = trials;
+  return db::ProgramRepository(clinic.database()).create(clinic.therapist, program).ok();
+}
+
+}  // namespace
+
 class TestUiKiosk : public QObject {
   Q_OBJECT
 
@@ -40,12 +55,7 @@ class TestUiKiosk : public QObject {
 
   void the_window_has_nothing_but_the_prescribed_session() {
     TestClinic clinic;
-    db::ProgramData program;
-    program.patient_id = clinic.patient_id;
-    program.name = "home";
-    program.games = {"reaching"};
-    program.trials_per_session = 3;
-    QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+    QVERIFY(prescribe_reaching(clinic, "home", 3));
     MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
     window.show();
     QCOMPARE(window.current_page(), QStringLiteral("kiosk"));
@@ -75,12 +85,7 @@ class TestUiKiosk : public QObject {
 
   void a_killed_game_is_reported_and_its_session_interrupted_at_once() {
     TestClinic clinic;
-    db::ProgramData program;
-    program.patient_id = clinic.patient_id;
-    program.name = "long";
-    program.games = {"reaching"};
-    program.trials_per_session = 1000;
-    QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+    QVERIFY(prescribe_reaching(clinic, "long", 1000));
     MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
     KioskPage* kiosk = window.kiosk_page();
     QVERIFY(kiosk->start(QStringLiteral("reaching")));
@@ -101,6 +106,36 @@ class TestUiKiosk : public QObject {
             3);
     // The kiosk can start again.
     QVERIFY(kiosk->game_process_id() == 0);
+  }
+
+  void a_session_no_game_claimed_is_planned_again_not_added() {
+    TestClinic clinic;
+    QVERIFY(prescribe_reaching(clinic, "home", 3));
+    // A game that cannot start never claims the session the kiosk planned.
+    DashboardContext context = clinic.context(clinic.kiosk);
+    context.play_executable = QStringLiteral("/nonexistent/egoreach-play");
+    KioskPage kiosk(context);
+    const QString failed =
+        GameProcess::tr("The game could not be started (%1).").arg(context.play_executable);
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      QVERIFY(kiosk.start(QStringLiteral("reaching")));
+      QTRY_COMPARE_WITH_TIMEOUT(kiosk.status_text(), failed, 10'000);
+    }
+    auto sessions = db::SessionRepository(clinic.database())
+                        .list_for_patient(clinic.therapist, clinic.patient_id);
+    QCOMPARE(sessions.value().size(), std::size_t{1});
+    QCOMPARE(sessions.value().front().status, db::SessionStatus::kPlanned);
+    QCOMPARE(sessions.value().front().started_by, clinic.kiosk.describe());
+    // The real game then plays that very session.
+    context.play_executable = testing::play_executable();
+    KioskPage working(context);
+    QVERIFY(working.start(QStringLiteral("reaching")));
+    QTRY_COMPARE_WITH_TIMEOUT(working.status_text(),
+                              KioskPage::tr("Well done, the session is over."), 60'000);
+    sessions = db::SessionRepository(clinic.database())
+                   .list_for_patient(clinic.therapist, clinic.patient_id);
+    QCOMPARE(sessions.value().size(), std::size_t{1});
+    QCOMPARE(sessions.value().front().status, db::SessionStatus::kCompleted);
   }
 
   void without_a_program_the_kiosk_can_start_nothing() {

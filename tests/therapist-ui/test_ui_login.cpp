@@ -52,7 +52,7 @@ class TestUiLogin : public QObject {
   void first_run_refuses_each_bad_field_and_creates_nothing() {
     QTemporaryDir dir;
     const QString path = dir.path() + QStringLiteral("/new.sqlite");
-    FirstRunDialog first(path, TestClinic::cost());
+    FirstRunDialog first(db::DatabaseLocation::sqlite(path.toStdString()), TestClinic::cost());
     QVERIFY(!first.create_clinic(QStringLiteral("  "), QStringLiteral("longenough1"),
                                  QStringLiteral("longenough1")));
     QVERIFY(!first.errors().message(QStringLiteral("username")).isEmpty());
@@ -79,7 +79,7 @@ class TestUiLogin : public QObject {
   void first_run_builds_the_demonstration_clinic_off_the_window_thread() {
     QTemporaryDir dir;
     const QString path = dir.path() + QStringLiteral("/demo.sqlite");
-    FirstRunDialog first(path, TestClinic::cost());
+    FirstRunDialog first(db::DatabaseLocation::sqlite(path.toStdString()), TestClinic::cost());
     QVERIFY(first.open_demo());
     QVERIFY(first.demo_accounts().contains(QStringLiteral("therapist")));
     auto database = db::Database::open(db::DatabaseLocation::sqlite(path.toStdString()));
@@ -88,7 +88,7 @@ class TestUiLogin : public QObject {
     QVERIFY(patients);
     QVERIFY(!patients.value().empty());
     // A second demo never mixes with the first.
-    FirstRunDialog again(path, TestClinic::cost());
+    FirstRunDialog again(db::DatabaseLocation::sqlite(path.toStdString()), TestClinic::cost());
     QVERIFY(!again.open_demo());
   }
 

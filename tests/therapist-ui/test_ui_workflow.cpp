@@ -44,7 +44,8 @@ std::pair<bool, QString> play(const TestClinic& clinic, std::int64_t patient, co
                               int trials) {
   GameProcess process(testing::play_executable());
   QSignalSpy ended(&process, &GameProcess::ended);
-  process.start({game, clinic.path(), patient, trials, QStringLiteral("--headless")});
+  process.start(
+      {game, clinic.database().location(), patient, trials, QStringLiteral("--headless")});
   if (!ended.wait(60'000))
     return {false, QStringLiteral("no end")};
   return {ended.front().at(0).toBool(), ended.front().at(1).toString()};
@@ -141,8 +142,8 @@ class TestUiWorkflow : public QObject {
     TestClinic clinic;
     GameProcess process(testing::play_executable());
     QSignalSpy ended(&process, &GameProcess::ended);
-    process.start({QStringLiteral("reaching"), clinic.path(), clinic.patient_id, 1000,
-                   QStringLiteral("--headless")});
+    process.start({QStringLiteral("reaching"), clinic.database().location(), clinic.patient_id,
+                   1000, QStringLiteral("--headless")});
     db::TrialRepository trials(clinic.database());
     std::size_t committed = 0;
     QTRY_VERIFY_WITH_TIMEOUT(

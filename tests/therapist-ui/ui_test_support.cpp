@@ -2,10 +2,12 @@
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
+#include <QFile>
 #include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSettings>
 #include <QTabWidget>
 #include <QtTest>
 
@@ -61,6 +63,18 @@ QString TestClinic::path() const {
 
 DashboardContext TestClinic::context(const db::Principal& who) const {
   return {&*database_, who, play_executable()};
+}
+
+void use_private_settings(const QString& folder) {
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, folder);
+  qputenv("PGPASSFILE", (folder + QStringLiteral("/pgpass")).toLocal8Bit());
+}
+
+QString settings_file_text() {
+  QSettings store(QStringLiteral("EgoReach"), QStringLiteral("dashboard"));
+  store.sync();
+  QFile file(store.fileName());
+  return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
 }
 
 QString play_executable() {

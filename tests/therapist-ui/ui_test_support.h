@@ -48,4 +48,10 @@ QStringList visible_texts(QWidget* root);
 // egoreach-play of this build.
 QString play_executable();
 
+// The dashboard's settings (QSettings) and libpq's password file (PGPASSFILE) kept in
+// `folder` for this test process, so that no test reads or changes the user's own.
+void use_private_settings(const QString& folder);
+// The dashboard's settings file as stored, to show what it holds (and what it does not).
+QString settings_file_text();
+
 }  // namespace egoreach::ui::testing

@@ -18,13 +18,13 @@
 #include <QVBoxLayout>
 
 #include "admin/audit_log_model.h"
+#include "admin/database_location_form.h"
 #include "common/background_work.h"
 #include "common/display_text.h"
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/maintenance.h"
 #include "egoreach/db/patients.h"
-#include "settings/dashboard_settings.h"
 
 namespace egoreach::ui {
 
@@ -165,29 +165,10 @@ QWidget* AdminPage::build_maintenance_tab() {
   buttons->addStretch();
   layout->addLayout(buttons);
 
-  auto* where = new QGroupBox(tr("Database location (used at the next start)"));
-  auto* form = new QFormLayout(where);
-  location_backend_ = new QComboBox;
-  location_backend_->addItem(tr("SQLite file on this computer"), QStringLiteral("sqlite"));
-  location_backend_->addItem(tr("PostgreSQL server (several workstations)"),
-                             QStringLiteral("postgresql"));
-  location_path_ = new QLineEdit;
-  location_pg_ = new QLineEdit;
-  location_pg_->setPlaceholderText(QStringLiteral("host=H;port=5432;user=U;dbname=D"));
-  form->addRow(tr("&Kind:"), location_backend_);
-  form->addRow(tr("SQLite &file:"), location_path_);
-  form->addRow(tr("PostgreSQL &connection:"), location_pg_);
-  auto* save = new QPushButton(tr("&Save the location"));
-  form->addRow(save);
-  layout->addWidget(where);
+  location_form_ = new DatabaseLocationForm;
+  layout->addWidget(location_form_);
   layout->addStretch();
-  const DashboardSettings settings = DashboardSettings::load();
-  location_backend_->setCurrentIndex(
-      std::max(0, location_backend_->findData(settings.database_backend)));
-  location_path_->setText(settings.sqlite_path);
-  location_pg_->setText(settings.pg_conninfo);
 
-  connect(save, &QPushButton::clicked, this, &AdminPage::save_location);
   connect(backup, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Back up the database to"),
                                                       QString(), tr("SQLite (*.sqlite)"));
@@ -305,22 +286,6 @@ void AdminPage::apply_audit_filter() {
   }
   filter_audit(audit_actor_->text(), ok ? std::optional<std::int64_t>(patient) : std::nullopt, from,
                to);
-}
-
-void AdminPage::save_location() {
-  DashboardSettings settings = DashboardSettings::load();
-  settings.database_backend = location_backend_->currentData().toString();
-  settings.sqlite_path = location_path_->text().trimmed();
-  settings.pg_conninfo = location_pg_->text().trimmed();
-  if (settings.database_backend == QStringLiteral("postgresql")) {
-    auto parsed = db::parse_pg_conninfo(settings.pg_conninfo.toStdString());
-    if (!parsed) {
-      maintenance_->setText(qs(parsed.error()));
-      return;
-    }
-  }
-  settings.save();
-  maintenance_->setText(tr("Saved: the dashboard opens this database at its next start."));
 }
 
 Status AdminPage::backup_to(const QString& path) {

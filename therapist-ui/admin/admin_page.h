@@ -24,6 +24,7 @@ namespace egoreach::ui {
 
 class AuditLogModel;
 class AuditFilterModel;
+class DatabaseLocationForm;
 
 class AdminPage : public QWidget {
   Q_OBJECT
@@ -45,6 +46,7 @@ class AdminPage : public QWidget {
   Status backup_to(const QString& path);
   Status check_now(QString* report);
   QString maintenance_text() const;
+  DatabaseLocationForm* location_form() const { return location_form_; }
 
  signals:
   // Confirmed by the administrator: replace the database's content by the backup at `path`.
@@ -57,7 +59,6 @@ class AdminPage : public QWidget {
   QWidget* build_audit_tab();
   QWidget* build_maintenance_tab();
   void apply_audit_filter();
-  void save_location();
 
   const DashboardContext& context_;
   db::PasswordCost cost_;
@@ -79,9 +80,7 @@ class AdminPage : public QWidget {
   QDateEdit* audit_from_ = nullptr;
   QDateEdit* audit_to_ = nullptr;
   QLabel* maintenance_ = nullptr;
-  QComboBox* location_backend_ = nullptr;
-  QLineEdit* location_path_ = nullptr;
-  QLineEdit* location_pg_ = nullptr;
+  DatabaseLocationForm* location_form_ = nullptr;
 };
 
 }  // namespace egoreach::ui

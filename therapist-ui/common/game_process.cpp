@@ -26,7 +26,7 @@ void GameProcess::start(const GameLaunch& launch) {
   QStringList arguments{QStringLiteral("--game"),
                         launch.game,
                         QStringLiteral("--db"),
-                        launch.database_path,
+                        QString::fromStdString(launch.database.argument()),
                         QStringLiteral("--patient"),
                         QString::number(launch.patient_id),
                         launch.mode};
@@ -34,6 +34,11 @@ void GameProcess::start(const GameLaunch& launch) {
     arguments << QStringLiteral("--session") << QString::number(launch.session_id);
   else if (launch.trials > 0)
     arguments << QStringLiteral("--trials") << QString::number(launch.trials);
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  if (!launch.database.pg_password.empty())
+    environment.insert(QStringLiteral("PGPASSWORD"),
+                       QString::fromStdString(launch.database.pg_password));
+  process_.setProcessEnvironment(environment);
   pending_.clear();
   ++run_;
   process_.start(executable_, arguments);

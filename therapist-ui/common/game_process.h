@@ -10,11 +10,16 @@
 #include <QProcess>
 #include <QStringList>
 
+#include "egoreach/db/database_location.h"
+
 namespace egoreach::ui {
 
 struct GameLaunch {
   QString game;
-  QString database_path;
+  // The dashboard's database: given as --db (a file path or the server's address); a
+  // password typed for this run reaches the game in its environment (PGPASSWORD), never
+  // on its command line.
+  db::DatabaseLocation database;
   std::int64_t patient_id = 0;
   int trials = 0;  // 0: the program's count (ignored with a session)
   QString mode = QStringLiteral("--headless");

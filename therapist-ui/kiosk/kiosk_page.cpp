@@ -85,7 +85,7 @@ bool KioskPage::start(const QString& game) {
   status_->setText(tr("The session is running…"));
   GameLaunch launch;
   launch.game = game;
-  launch.database_path = qs(context_.database->location().sqlite_path);
+  launch.database = context_.database->location();
   launch.patient_id = patient;
   launch.session_id = planned.value();
   game_->start(launch);

@@ -12,15 +12,17 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "common/database_probe.h"
 #include "common/display_text.h"
 #include "common/labels.h"
 #include "egoreach/db/accounts.h"
+#include "egoreach/db/database.h"
 #include "egoreach/db/demo_clinic.h"
 
 namespace egoreach::ui {
 
-Result<QString> build_demo_clinic(const QString& path, db::PasswordCost cost) {
-  auto database = db::Database::open(db::DatabaseLocation::sqlite(path.toStdString()));
+Result<QString> build_demo_clinic(const db::DatabaseLocation& location, db::PasswordCost cost) {
+  auto database = db::Database::open(location);
   if (!database)
     return Error{database.error()};
   db::DemoOptions options;
@@ -37,12 +39,18 @@ Result<QString> build_demo_clinic(const QString& path, db::PasswordCost cost) {
   return accounts;
 }
 
-FirstRunDialog::FirstRunDialog(QString database_path, db::PasswordCost cost, QWidget* parent)
-    : QDialog(parent), path_(std::move(database_path)), cost_(cost) {
+bool needs_first_run(const db::DatabaseLocation& location) {
+  auto version = stored_schema_version(location);
+  return version && version.value() == 0;
+}
+
+FirstRunDialog::FirstRunDialog(db::DatabaseLocation location, db::PasswordCost cost,
+                               QWidget* parent)
+    : QDialog(parent), location_(std::move(location)), cost_(cost) {
   setWindowTitle(tr("Welcome to EgoReach"));
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(new QLabel(tr("There is no clinical database yet. It will be created at:")));
-  auto* where = new QLabel(path_);
+  auto* where = new QLabel(qs(location_.describe()));
   where->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(where);
 
@@ -100,7 +108,7 @@ bool FirstRunDialog::create_clinic(const QString& username, const QString& passw
     errors_.set(QStringLiteral("confirm"), tr("The two passwords differ."));
   if (!errors_.empty())
     return false;
-  auto database = db::Database::open(db::DatabaseLocation::sqlite(path_.toStdString()));
+  auto database = db::Database::open(location_);
   if (!database) {
     problem_->setText(qs(database.error()));
     return false;
@@ -126,8 +134,8 @@ bool FirstRunDialog::open_demo() {
   QFutureWatcher<Built> watcher;
   QEventLoop loop;
   connect(&watcher, &QFutureWatcher<Built>::finished, &loop, &QEventLoop::quit);
-  watcher.setFuture(QtConcurrent::run([path = path_, cost = cost_] {
-    auto built = build_demo_clinic(path, cost);
+  watcher.setFuture(QtConcurrent::run([location = location_, cost = cost_] {
+    auto built = build_demo_clinic(location, cost);
     return built ? Built{built.value(), QString()} : Built{QString(), qs(built.error())};
   }));
   progress.show();

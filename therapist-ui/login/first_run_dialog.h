@@ -1,13 +1,15 @@
 #pragma once
-// First start, when the database file does not exist yet: create an empty clinic with its
-// first administrator, or open the demonstration clinic (simulated patients and sessions,
-// built in a worker thread behind a progress dialog).
+// First start, when the database file does not exist yet or the server's database is
+// empty: create an empty clinic with its first administrator, or open the demonstration
+// clinic (simulated patients and sessions, built in a worker thread behind a progress
+// dialog).
 
 #include <QDialog>
 #include <QString>
 
 #include "common/form_errors.h"
 #include "egoreach/core/result.h"
+#include "egoreach/db/database_location.h"
 #include "egoreach/db/password_hasher.h"
 
 class QLineEdit;
@@ -19,7 +21,7 @@ class FirstRunDialog : public QDialog {
   Q_OBJECT
 
  public:
-  FirstRunDialog(QString database_path, db::PasswordCost cost, QWidget* parent = nullptr);
+  FirstRunDialog(db::DatabaseLocation location, db::PasswordCost cost, QWidget* parent = nullptr);
 
   // What the buttons do; false (and the reason shown) when refused.
   bool create_clinic(const QString& username, const QString& password, const QString& confirm);
@@ -29,7 +31,7 @@ class FirstRunDialog : public QDialog {
   const QString& demo_accounts() const { return demo_accounts_; }
 
  private:
-  QString path_;
+  db::DatabaseLocation location_;
   db::PasswordCost cost_;
   FormErrors errors_;
   QLineEdit* username_ = nullptr;
@@ -39,7 +41,11 @@ class FirstRunDialog : public QDialog {
   QString demo_accounts_;
 };
 
-// Builds the demonstration clinic into a new database file (any thread).
-Result<QString> build_demo_clinic(const QString& path, db::PasswordCost cost);
+// Builds the demonstration clinic into a new database (any thread).
+Result<QString> build_demo_clinic(const db::DatabaseLocation& location, db::PasswordCost cost);
+
+// Whether `location` has no clinic yet: a missing SQLite file, or a server database
+// without tables (an unreachable server is not: opening it reports why).
+bool needs_first_run(const db::DatabaseLocation& location);
 
 }  // namespace egoreach::ui

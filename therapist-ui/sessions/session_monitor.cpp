@@ -112,7 +112,7 @@ bool SessionMonitor::start(std::int64_t patient_id, const QString& game, const Q
   stop_->setEnabled(true);
   GameLaunch launch;
   launch.game = game;
-  launch.database_path = qs(database.location().sqlite_path);
+  launch.database = database.location();
   launch.patient_id = patient_id;
   launch.mode = mode;
   launch.session_id = session_id_;

@@ -9,7 +9,10 @@ namespace egoreach::cli {
 namespace {
 
 // The error, with what to do about it when the answer is another command.
-std::string with_advice(const std::string& error, const std::string& path) {
+std::string with_advice(const std::string& error, const db::DatabaseLocation& location) {
+  if (location.backend != db::Backend::kSqlite)
+    return error;
+  const std::string& path = location.sqlite_path;
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     return "no database at " + path + " (create one with: egoreach-cli db init --db " + path + ")";
@@ -33,9 +36,12 @@ Result<db::Database> open_database_for_reading(const std::string& command, const
   db::OpenOptions options;
   options.read_only = true;
   options.accept_older_schema = accepted == SchemaAge::kAnyVersion;
-  auto db = db::Database::open(db::DatabaseLocation::sqlite(path), options);
+  auto location = db::DatabaseLocation::from_argument(path);
+  if (!location)
+    return make_error(location.error());
+  auto db = db::Database::open(location.value(), options);
   if (!db)
-    return make_error(with_advice(db.error(), path));
+    return make_error(with_advice(db.error(), location.value()));
   if (db.value().damage_record()) {
     std::fprintf(stderr,
                  "egoreach-cli %s: warning: %s is recorded as damaged (see %s-damaged); check "
@@ -48,9 +54,12 @@ Result<db::Database> open_database_for_reading(const std::string& command, const
 Result<db::Database> open_database_for_writing(const std::string& path) {
   db::OpenOptions options;
   options.create_if_missing = false;
-  auto db = db::Database::open(db::DatabaseLocation::sqlite(path), options);
+  auto location = db::DatabaseLocation::from_argument(path);
+  if (!location)
+    return make_error(location.error());
+  auto db = db::Database::open(location.value(), options);
   if (!db)
-    return make_error(with_advice(db.error(), path));
+    return make_error(with_advice(db.error(), location.value()));
   return db;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The --db option shared by the database commands: the SQLite file to use, by default
-// the platform's application-data location (egoreach::db::default_database_path()).
+// the platform's application-data location (egoreach::db::default_database_path()), or a
+// PostgreSQL server, postgresql://user@host:port/database (db::DatabaseLocation::
+// from_argument; the password from PGPASSWORD or libpq's password file).
 
 #include <string>
 

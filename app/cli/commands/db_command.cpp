@@ -59,7 +59,10 @@ int run_db_command(const std::vector<std::string>& raw) {
   const std::string path = database_path(args.value());
 
   if (action == "init") {
-    auto db = db::Database::open(db::DatabaseLocation::sqlite(path));
+    auto location = db::DatabaseLocation::from_argument(path);
+    if (!location)
+      return report_error(command, location.error(), 2);
+    auto db = db::Database::open(location.value());
     if (!db)
       return report_error(command, db.error());
     auto version = db.value().schema_version();

@@ -1,5 +1,5 @@
-// egoreach-cli demo [--db PATH]: fills an empty database with a demonstration clinic and
-// prints its accounts and how to open it.
+// egoreach-cli demo [--db PATH|postgresql://user@host:port/database]: fills an empty database with
+// a demonstration clinic and prints its accounts and how to open it.
 
 #include <cstdio>
 
@@ -16,7 +16,10 @@ int run_demo_command(const std::vector<std::string>& raw) {
   if (!args)
     return report_error("demo", args.error(), 2);
   const std::string path = database_path(args.value());
-  auto database = db::Database::open(db::DatabaseLocation::sqlite(path));
+  auto location = db::DatabaseLocation::from_argument(path);
+  if (!location)
+    return report_error("demo", location.error(), 2);
+  auto database = db::Database::open(location.value());
   if (!database)
     return report_error("demo", database.error());
   std::fprintf(stderr, "demo: creating the demonstration clinic in %s\n", path.c_str());

@@ -79,7 +79,9 @@ class SessionRepository {
                                std::optional<std::int64_t> program_id, const std::string& game,
                                std::optional<std::int64_t> at_ms = std::nullopt);
   // A planned session; gives its id. Staff, or the kiosk of that patient for a game of its
-  // program. The program, when given, must be the patient's.
+  // program. The program, when given, must be the patient's. A kiosk's still-planned
+  // session of the same game and program is planned again (its id given back) rather
+  // than another one added: a kiosk cannot cancel what no game claimed.
   Result<std::int64_t> plan(const Principal& who, const SessionPlanRequest& request,
                             std::optional<std::int64_t> at_ms = std::nullopt);
   // Claims a planned session for this process: planned -> active with its lease, at most
