@@ -13,6 +13,7 @@ find_package(ZLIB REQUIRED)
 add_library(egoreach_db STATIC
   src/accounts.cpp
   src/assessments.cpp
+  src/built_in_scoring.cpp
   src/audit_log.cpp
   src/calibrations.cpp
   src/csv_export.cpp

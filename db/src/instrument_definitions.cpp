@@ -58,8 +58,9 @@ Result<std::int64_t> InstrumentDefinitionRepository::import(const Principal& who
 
 Result<std::vector<ImportedDefinition>> InstrumentDefinitionRepository::list(
     const Principal& who) const {
-  if (Status s = require_staff(who, "read the imported instrument definitions"); !s)
-    return make_error(s.error());
+  // Every signed-in user, the kiosk too: its patient reads the clinic's wording, and a
+  // definition holds no patient's data.
+  static_cast<void>(who);
   const std::string where = "table instrument_definitions: list";
   auto q = detail::run(
       db_,

@@ -1,7 +1,6 @@
 #include "egoreach/db/questionnaires.h"
 
-#include <cmath>
-
+#include "built_in_scoring.h"
 #include "egoreach/db/audit_log.h"
 #include "sql.h"
 
@@ -13,19 +12,19 @@ Result<std::int64_t> QuestionnaireRepository::create(const Principal& who,
   if (Status s = require_patient_access(who, d.patient_id, "record a questionnaire"); !s) {
     return make_error(s.error());
   }
-  if (d.instrument.empty())
-    return make_error("questionnaire: field instrument is empty");
-  for (const auto& [item, value] : d.answers) {
-    if (item.empty() || !std::isfinite(value)) {
-      return make_error("questionnaire '" + d.instrument + "': answer to item '" + item +
-                        "' is not a finite number");
-    }
-  }
-  for (const auto& [scale, score] : d.scores) {
-    if (scale.empty() || !std::isfinite(score)) {
-      return make_error("questionnaire '" + d.instrument + "': score '" + scale +
-                        "' is not a finite number");
-    }
+  // The scores stored are the scorer's, from the built-in definition: a caller's own scores
+  // are checked against them, never stored as given.
+  auto definition =
+      detail::built_in_definition("questionnaire", d.instrument, d.instrument_version);
+  if (!definition)
+    return make_error(definition.error());
+  auto scored = instruments::score_answers(*definition.value(), d.answers);
+  if (!scored)
+    return make_error("questionnaire: " + scored.error());
+  if (Status s = detail::check_given_scores(
+          "questionnaire '" + d.instrument + "' " + d.instrument_version, d.scores, scored.value());
+      !s) {
+    return make_error(s.error());
   }
   const std::string where = "table questionnaire_responses: create";
   auto tx = detail::WriteTransaction::begin(db_, where);
@@ -49,10 +48,10 @@ Result<std::int64_t> QuestionnaireRepository::create(const Principal& who,
     if (!q)
       return make_error(q.error());
   }
-  for (const auto& [scale, score] : d.scores) {
+  for (const instruments::NamedScore& score : scored.value().scores) {
     auto q = detail::run(
         db_, "INSERT INTO questionnaire_scores (response_id, scale, score) VALUES (?, ?, ?)",
-        {rid, detail::qs(scale), QVariant(score)}, "table questionnaire_scores: create");
+        {rid, detail::qs(score.id), QVariant(score.value)}, "table questionnaire_scores: create");
     if (!q)
       return make_error(q.error());
   }

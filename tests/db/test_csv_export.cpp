@@ -127,10 +127,14 @@ void TestCsvExport::export_round_trips_through_a_parser() {
   q.patient_id = p;
   q.instrument = "sus";
   q.instrument_version = "1.0";
+  // SUS: odd items 5 (4 each), even 1, 1, 4, 5, 5 (4, 4, 1, 0, 0): 2.5 x 29 = 72.5.
+  const int sus[] = {5, 1, 5, 1, 5, 4, 5, 5, 5, 5};
+  for (int i = 0; i < 10; ++i)
+    q.answers["q" + std::to_string(i + 1)] = sus[i];
   q.scores = {{"total", 72.5}};
   QVERIFY(QuestionnaireRepository(db).create(therapist(), q).ok());
   QVERIFY(AssessmentRepository(db)
-              .create(therapist(), {p, "box_and_block", "right", 31, "", "1.0"})
+              .create(therapist(), {p, "box_and_block", "right", 31, "blocks_right=31", "1.0"})
               .ok());
   StaircaseRunData sr;
   sr.patient_id = p;

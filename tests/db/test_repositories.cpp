@@ -11,6 +11,7 @@
 #include <QSqlQuery>
 
 #include "db_test_support.h"
+#include "egoreach/core/instruments/catalogue.h"
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/calibrations.h"
@@ -47,6 +48,8 @@ class TestRepositories : public QObject {
   void trial_details_migrate_round_trip_and_refuse_bad_json();
   void calibrations_staircases_questionnaires_assessments_data() { backends(); }
   void calibrations_staircases_questionnaires_assessments();
+  void stored_scores_follow_from_the_answers_data() { backends(); }
+  void stored_scores_follow_from_the_answers();
   void censored_jnds_migrate_and_round_trip_data() { backends(); }
   void censored_jnds_migrate_and_round_trip();
   void abandoned_session_is_marked_interrupted_data() { backends(); }
@@ -69,6 +72,17 @@ class TestRepositories : public QObject {
   const Database& db_var = db_var##_result.value()
 
 namespace {
+// Every Fugl-Meyer item scored `value` ("a1=2;a2=2;..."), in the definition's order.
+std::string fugl_meyer_items(int value) {
+  auto catalogue = instruments::load_default_catalogue();
+  if (!catalogue)
+    qFatal("%s", catalogue.error().c_str());
+  std::string out;
+  for (const instruments::Item& item : catalogue.value().find("fugl_meyer_ue")->items)
+    out += (out.empty() ? "" : ";") + item.id + "=" + std::to_string(value);
+  return out;
+}
+
 ProgramData program(std::int64_t patient, double gain) {
   ProgramData p;
   p.patient_id = patient;
@@ -603,18 +617,114 @@ void TestRepositories::calibrations_staircases_questionnaires_assessments() {
   QCOMPARE(responses.value()[0].data.scores.at("total"), 100.0);
 
   AssessmentRepository a(db);
-  QVERIFY(a.create(therapist(), {p, "fugl_meyer_ue", "left", 66, "a1=2", "1.0"}).ok());
-  auto over = a.create(therapist(), {p, "fugl_meyer_ue", "left", 67, "", "1.0"});
-  QVERIFY(!over.ok() && over.error().find("0.000000..66.000000") != std::string::npos);
+  const std::string all_two = fugl_meyer_items(2);
+  QVERIFY(a.create(therapist(), {p, "fugl_meyer_ue", "left", 66, all_two, "1.0"}).ok());
+  auto over = a.create(therapist(), {p, "fugl_meyer_ue", "left", 67, all_two, "1.0"});
+  QVERIFY2(!over.ok() && over.error().find("score 'total' 67 does not follow from the answers "
+                                           "(they score 66)") != std::string::npos,
+           over.ok() ? "" : over.error().c_str());
   QVERIFY(!a.create(therapist(), {p, "arat", "left", 58, "", "1.0"}).ok());
   QVERIFY(!a.create(therapist(), {p, "mmse", "left", 5, "", "1.0"}).ok());
   QVERIFY(!a.create(therapist(), {p, "arat", "middle", 5, "", "1.0"}).ok());
   QCOMPARE(a.list_for_patient(therapist(), p).value().size(), std::size_t{1});
-  // The instrument version is stored; empty (NULL) for a row recorded without one.
-  QCOMPARE(a.list_for_patient(therapist(), p).value()[0].data.instrument_version,
-           std::string("1.0"));
-  QVERIFY(a.create(therapist(), {p, "arat", "right", 20, "", ""}).ok());
-  QCOMPARE(a.list_for_patient(therapist(), p).value()[1].data.instrument_version, std::string());
+  const Assessment stored = a.list_for_patient(therapist(), p).value()[0];
+  QCOMPARE(stored.data.instrument_version, std::string("1.0"));
+  QCOMPARE(stored.data.items, all_two);
+}
+
+void TestRepositories::stored_scores_follow_from_the_answers() {
+  OPEN_SCRATCH(db);
+  const std::int64_t p = PatientRepository(db).create(therapist(), patient_named("P")).value();
+  QuestionnaireRepository q(db);
+  // VEQ: ownership, agency, change are means of items 1-4, 5-8, 9-12 (Roth & Latoschik).
+  QuestionnaireResponseData veq;
+  veq.patient_id = p;
+  veq.instrument = "veq";
+  veq.instrument_version = "1.0";
+  const int x[] = {7, 6, 5, 4, 1, 2, 3, 4, 7, 7, 7, 6};
+  const char* ids[] = {"ow1", "ow2", "ow3", "ow4", "ag1", "ag2",
+                       "ag3", "ag4", "ch1", "ch2", "ch3", "ch4"};
+  for (int k = 0; k < 12; ++k)
+    veq.answers[ids[k]] = x[k];
+  // Given without scores: the repository stores the scorer's.
+  QVERIFY(q.create(therapist(), veq).ok());
+  const auto refused = [&](const QuestionnaireResponseData& d, const std::string& expected) {
+    auto r = q.create(therapist(), d);
+    QVERIFY2(!r.ok() && r.error().find(expected) != std::string::npos,
+             r.ok() ? expected.c_str() : r.error().c_str());
+  };
+  QuestionnaireResponseData bad = veq;
+  bad.scores = {{"ownership", 5.5}, {"agency", 2.0}};
+  refused(bad, "score 'agency' 2 does not follow from the answers (they score 2.5)");
+  bad.scores = {{"total", 4.0}};
+  refused(bad, "score 'total' is not one of its scores");
+  bad.scores = {{"ownership", std::nan("")}};
+  refused(bad, "score 'ownership' nan does not follow");
+  bad = veq;
+  bad.answers.erase("ag3");
+  refused(bad, "item 'ag3': no answer");
+  bad = veq;
+  bad.answers["ch2"] = 8;
+  refused(bad, "item 'ch2': answer 8 is not an integer from 1 to 7");
+  bad.answers["ch2"] = 6.5;
+  refused(bad, "item 'ch2': answer 6.5");
+  bad = veq;
+  bad.answers["q13"] = 1;
+  refused(bad, "'q13' is not one of its items");
+  bad = veq;
+  bad.instrument_version = "2.0";
+  refused(bad, "version '2.0' is not the built-in definition's (1.0)");
+  bad.instrument_version.clear();
+  refused(bad, "version '' is not the built-in");
+  bad = veq;
+  bad.instrument = "ipq";
+  refused(bad, "unknown instrument 'ipq'");
+  veq.scores = {{"ownership", 5.5}, {"agency", 2.5}};  // right: accepted
+  QVERIFY(q.create(therapist(), veq).ok());
+  auto responses = q.list_for_patient(therapist(), p);
+  QVERIFY(responses.ok());
+  QCOMPARE(responses.value().size(), std::size_t{2});
+  for (const QuestionnaireResponse& r : responses.value()) {
+    QCOMPARE(r.data.scores, (std::map<std::string, double>{
+                                {"ownership", 5.5}, {"agency", 2.5}, {"change", 6.75}}));
+    QCOMPARE(r.data.answers, veq.answers);
+  }
+
+  AssessmentRepository a(db);
+  const auto refused_assessment = [&](const AssessmentData& d, const std::string& expected) {
+    auto r = a.create(therapist(), d);
+    QVERIFY2(!r.ok() && r.error().find(expected) != std::string::npos,
+             r.ok() ? expected.c_str() : r.error().c_str());
+  };
+  // ARAT: 3 on each subtest's first item credits the rest: 57 from four items.
+  QVERIFY(
+      a.create(therapist(), {p, "arat", "left", 57, "grasp1=3;grip1=3;pinch1=3;gross1=3", "1.0"})
+          .ok());
+  refused_assessment({p, "arat", "left", 56, "grasp1=3;grip1=3;pinch1=3;gross1=3", "1.0"},
+                     "score 'total' 56 does not follow from the answers (they score 57)");
+  refused_assessment({p, "arat", "left", 54, "grasp1=3;grip1=3;pinch1=3;gross1=2;gross2=1", "1.0"},
+                     "item 'gross3': no answer");
+  refused_assessment({p, "arat", "left", 57, "grasp1=3;grasp2=2;grip1=3;pinch1=3;gross1=3", "1.0"},
+                     "item 'grasp2': answer 2 contradicts");
+  refused_assessment(
+      {p, "fugl_meyer_ue", "left", 66, fugl_meyer_items(2) + ";a_reflex_flexors=2", "1.0"},
+      "entry 'a_reflex_flexors=2' is not one 'item=integer' of its own");
+  refused_assessment({p, "fugl_meyer_ue", "left", 0, "a_reflex_flexors=x", "1.0"},
+                     "entry 'a_reflex_flexors=x'");
+  refused_assessment({p, "fugl_meyer_ue", "left", 0, "", "1.0"}, "no answer");
+  refused_assessment({p, "fugl_meyer_ue", "left", 66, fugl_meyer_items(2), ""},
+                     "version '' is not the built-in");
+  // Box and Block: one row per hand, its own count only.
+  QVERIFY(a.create(therapist(), {p, "box_and_block", "right", 61, "blocks_right=61", "1.0"}).ok());
+  refused_assessment({p, "box_and_block", "right", 61, "blocks_left=61", "1.0"},
+                     "item 'blocks_left' does not count in the right side's score");
+  refused_assessment({p, "box_and_block", "left", 60, "blocks_left=61", "1.0"},
+                     "score 'left' 60 does not follow");
+  refused_assessment({p, "box_and_block", "left", 151, "blocks_left=151", "1.0"},
+                     "item 'blocks_left': answer 151 is not an integer from 0 to 150");
+  // A questionnaire is not a clinical scale.
+  refused_assessment({p, "sus", "left", 50, "", "1.0"}, "not a clinical scale");
+  QCOMPARE(a.list_for_patient(therapist(), p).value().size(), std::size_t{2});
 }
 
 void TestRepositories::censored_jnds_migrate_and_round_trip() {

@@ -6,6 +6,7 @@
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/audit_log.h"
 #include "egoreach/db/calibrations.h"
+#include "egoreach/db/instrument_definitions.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/programs.h"
 #include "egoreach/db/questionnaires.h"
@@ -37,6 +38,10 @@ class TestRoles : public QObject {
 };
 
 namespace {
+// ARAT: 3 on grasp1 credits the grasp subtest (18); grip 2, 0 (then credited 0): 2;
+// pinch and gross movement 0: a total of 20.
+const char* const kArat20 = "grasp1=3;grip1=2;grip2=0;pinch1=0;pinch2=0;gross1=0;gross2=0";
+
 #define REQUIRE_DENIED(expr)                                                                 \
   do {                                                                                       \
     const auto r_ = (expr);                                                                  \
@@ -151,16 +156,19 @@ void TestRoles::kiosk_answers_its_own_questionnaires_only() {
   QuestionnaireResponseData d;
   d.instrument = "sus";
   d.instrument_version = "1.0";
-  d.answers = {{"q1", 4}};
+  for (int i = 1; i <= 10; ++i)
+    d.answers["q" + std::to_string(i)] = 3;
   d.patient_id = other_;
   REQUIRE_DENIED(q.create(kiosk(mine_), d));
   d.patient_id = mine_;
   QVERIFY(q.create(kiosk(mine_), d).ok());
   REQUIRE_DENIED(q.list_for_patient(kiosk(mine_), other_));
+  // The wording its patient reads: the clinic's imported definitions.
+  QVERIFY(InstrumentDefinitionRepository(*db_).list(kiosk(mine_)).ok());
 }
 
 void TestRoles::kiosk_cannot_reach_clinical_records_or_audit() {
-  AssessmentData a{mine_, "arat", "left", 20, "", "1.0"};
+  AssessmentData a{mine_, "arat", "left", 20, kArat20, "1.0"};
   REQUIRE_DENIED(AssessmentRepository(*db_).create(kiosk(mine_), a));
   REQUIRE_DENIED(AssessmentRepository(*db_).list_for_patient(kiosk(mine_), mine_));
   REQUIRE_DENIED(AuditLog(*db_).list(kiosk(mine_)));
@@ -173,8 +181,9 @@ void TestRoles::staff_reach_every_patient() {
   QVERIFY(list.ok());
   QCOMPARE(list.value().size(), std::size_t{2});
   QVERIFY(patients.get(therapist(), other_).ok());
-  QVERIFY(
-      AssessmentRepository(*db_).create(therapist(), {other_, "arat", "left", 20, "", "1.0"}).ok());
+  QVERIFY(AssessmentRepository(*db_)
+              .create(therapist(), {other_, "arat", "left", 20, kArat20, "1.0"})
+              .ok());
   QVERIFY(AuditLog(*db_).list(Principal::local_operator()).ok());
 }
 

@@ -1,5 +1,6 @@
 #include "egoreach/core/instruments/scoring.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -7,7 +8,11 @@
 
 namespace egoreach::instruments {
 
-Result<ScoredAnswers> score_answers(const Instrument& in, const Answers& answers) {
+namespace {
+
+// Checks every answer, applies the credit rules, then computes each score whose operands
+// all have a value; with `require_all`, a missing answer is refused instead.
+Result<ScoredAnswers> score(const Instrument& in, const Answers& answers, bool require_all) {
   const std::string where = "instrument '" + in.id + "' " + in.version;
   ScoredAnswers out;
   for (const auto& [id, value] : answers) {
@@ -41,25 +46,65 @@ Result<ScoredAnswers> score_answers(const Instrument& in, const Answers& answers
     }
   }
   for (const Item& item : in.items) {
-    if (!out.answers.count(item.id)) {
+    if (require_all && !out.answers.count(item.id)) {
       return make_error(where + ": item '" + item.id +
                         "': no answer (every item is required, unless a credit rule fills it)");
     }
   }
   std::map<std::string, double> values;
   for (const Item& item : in.items) {
-    const int a = out.answers.at(item.id);
-    values[item.id] = item.reversed ? item.min + item.max - a : a;
+    const auto found = out.answers.find(item.id);
+    if (found != out.answers.end())
+      values[item.id] = item.reversed ? item.min + item.max - found->second : found->second;
   }
   for (const ScoreRule& rule : in.scores) {
     double sum = 0.0;
-    for (const std::string& op : rule.operands)
-      sum += values.at(op);
+    bool complete = true;
+    for (const std::string& op : rule.operands) {
+      const auto found = values.find(op);
+      complete = complete && found != values.end();
+      if (found != values.end())
+        sum += found->second;
+    }
+    if (!complete)
+      continue;
     const double aggregate =
         rule.aggregate == Aggregate::sum ? sum : sum / static_cast<double>(rule.operands.size());
-    const double score = rule.times * aggregate + rule.plus;
-    values[rule.id] = score;
-    out.scores.push_back({rule.id, score});
+    const double value = rule.times * aggregate + rule.plus;
+    values[rule.id] = value;
+    out.scores.push_back({rule.id, value});
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<ScoredAnswers> score_answers(const Instrument& in, const Answers& answers) {
+  return score(in, answers, true);
+}
+
+Result<ScoredAnswers> score_available(const Instrument& in, const Answers& answers) {
+  return score(in, answers, false);
+}
+
+std::map<std::string, std::pair<double, double>> score_ranges(const Instrument& in) {
+  Answers lowest;
+  Answers highest;
+  for (const Item& item : in.items) {
+    lowest[item.id] = item.reversed ? item.max : item.min;
+    highest[item.id] = item.reversed ? item.min : item.max;
+  }
+  // Scored items only rise with their scored value, so the extremes of every score come
+  // from the extremes of the items (a credit of the lowest or highest value agrees).
+  std::map<std::string, std::pair<double, double>> out;
+  auto low = score_answers(in, lowest);
+  auto high = score_answers(in, highest);
+  if (!low || !high)
+    return out;
+  for (std::size_t k = 0; k < low.value().scores.size(); ++k) {
+    const double a = low.value().scores[k].value;
+    const double b = high.value().scores[k].value;
+    out[low.value().scores[k].id] = {std::min(a, b), std::max(a, b)};
   }
   return out;
 }

@@ -178,6 +178,8 @@ class TestScoring : public QObject {
   void every_invalid_answer_is_refused_naming_the_item();
   void every_missing_answer_is_refused_naming_the_item();
   void answer_lists();
+  void partial_answers_score_the_complete_sections();
+  void score_ranges_are_the_published_ranges();
 };
 
 void TestScoring::sus_hand_computed_and_bounds() {
@@ -458,6 +460,118 @@ void TestScoring::answer_lists() {
   auto arat = parse_answer_list(built_in("arat"), "3,,,,,,3,,,,3,,,,,,3,,");
   QVERIFY(arat.ok());
   QCOMPARE(scores_of(built_in("arat"), arat.value())["total"], 57.0);
+}
+
+void TestScoring::partial_answers_score_the_complete_sections() {
+  // Fugl-Meyer with random items left out: a section is scored exactly when all its items
+  // are answered, at the reference's value; the total only when every item is.
+  const Instrument& fm = built_in("fugl_meyer_ue");
+  const std::vector<std::pair<std::string, std::pair<int, int>>> sections = {
+      {"a_shoulder_elbow_forearm", {0, 18}},
+      {"b_wrist", {18, 23}},
+      {"c_hand", {23, 30}},
+      {"d_coordination_speed", {30, 33}},
+      {"total", {0, 33}}};
+  std::mt19937 rng(23);
+  for (int n = 0; n < 5000; ++n) {
+    std::vector<int> x;
+    std::vector<bool> kept;
+    Answers given;
+    for (const Item& item : fm.items) {
+      x.push_back(std::uniform_int_distribution<int>(0, 2)(rng));
+      kept.push_back(std::uniform_int_distribution<int>(0, 9)(rng) != 0);
+      if (kept.back())
+        given[item.id] = x.back();
+    }
+    auto partial = score_available(fm, given);
+    QVERIFY(partial.ok());
+    std::map<std::string, double> got;
+    for (const NamedScore& s : partial.value().scores)
+      got[s.id] = s.value;
+    const auto reference = fugl_meyer_reference(x);
+    for (const auto& [id, range] : sections) {
+      bool complete = true;
+      for (int k = range.first; k < range.second; ++k)
+        complete = complete && kept[static_cast<std::size_t>(k)];
+      QCOMPARE(got.count(id), std::size_t(complete ? 1 : 0));
+      if (complete)
+        QCOMPARE(got.at(id), reference.at(id));
+    }
+  }
+  // ARAT: 3 on a subtest's first item scores the subtest from that answer alone.
+  auto arat = score_available(built_in("arat"), {{"grip1", 3}, {"grasp1", 2}});
+  QVERIFY(arat.ok());
+  QCOMPARE(arat.value().scores.size(), std::size_t{1});
+  QCOMPARE(arat.value().scores[0].id, std::string("grip"));
+  QCOMPARE(arat.value().scores[0].value, 12.0);
+  QCOMPARE(arat.value().credited.size(), std::size_t{3});
+  // Nothing answered: no score, no error; complete answers score as score_answers does;
+  // an invalid answer is refused alike.
+  for (const Instrument& in : built_in_catalogue().all()) {
+    auto none = score_available(in, {});
+    QVERIFY(none.ok() && none.value().scores.empty());
+    Answers full;
+    for (const Item& item : in.items)
+      full[item.id] = item.max;
+    QCOMPARE(score_available(in, full).value().scores.size(),
+             score_answers(in, full).value().scores.size());
+    full[in.items.back().id] = in.items.back().max + 1;
+    QCOMPARE(score_available(in, full).error(), error_of(in, full));
+  }
+}
+
+void TestScoring::score_ranges_are_the_published_ranges() {
+  using Range = std::pair<double, double>;
+  const std::map<std::string, std::map<std::string, Range>> expected = {
+      {"sus", {{"total", {0, 100}}}},
+      {"veq", {{"ownership", {1, 7}}, {"agency", {1, 7}}, {"change", {1, 7}}}},
+      {"fugl_meyer_ue",
+       {{"a_shoulder_elbow_forearm", {0, 36}},
+        {"b_wrist", {0, 10}},
+        {"c_hand", {0, 14}},
+        {"d_coordination_speed", {0, 6}},
+        {"total", {0, 66}}}},
+      {"arat",
+       {{"grasp", {0, 18}},
+        {"grip", {0, 12}},
+        {"pinch", {0, 18}},
+        {"gross_movement", {0, 9}},
+        {"total", {0, 57}}}},
+      {"box_and_block", {{"left", {0, 150}}, {"right", {0, 150}}}},
+      {"aeq",
+       {{"appearance", {-3, 3}},
+        {"response", {-3, 3}},
+        {"ownership", {-3, 3}},
+        {"multi_sensory", {-3, 3}},
+        {"embodiment", {-3, 3}}}},
+      {"imi",
+       {{"interest_enjoyment", {1, 7}},
+        {"perceived_competence", {1, 7}},
+        {"effort_importance", {1, 7}},
+        {"pressure_tension", {1, 7}}}},
+      {"detection", {{"detected", {0, 1}}}},
+      {"characterisation", {}}};
+  for (const auto& [id, ranges] : expected)
+    QCOMPARE(score_ranges(built_in(id)), ranges);
+  // Every score of every instrument: no random answer set leaves its range.
+  std::mt19937 rng(5);
+  for (const Instrument& in : built_in_catalogue().all()) {
+    const auto ranges = score_ranges(in);
+    QCOMPARE(ranges.size(), in.scores.size());
+    for (int n = 0; n < 2000; ++n) {
+      Answers a;
+      for (const Item& item : in.items)
+        a[item.id] = std::uniform_int_distribution<int>(item.min, item.max)(rng);
+      auto scored = score_available(in, a);
+      if (!scored)
+        continue;  // an ARAT set contradicting a credit
+      for (const NamedScore& s : scored.value().scores) {
+        QVERIFY2(
+            s.value >= ranges.at(s.id).first - 1e-12 && s.value <= ranges.at(s.id).second + 1e-12,
+            qPrintable(QString::fromStdString(in.id + " " + s.id)));
+      }
+    }
+  }
 }
 
 QTEST_APPLESS_MAIN(TestScoring)

@@ -39,7 +39,8 @@ class InstrumentDefinitionRepository {
   Result<std::int64_t> import(const Principal& who, const instruments::Catalogue& built_in,
                               std::string_view definition, const std::string& source,
                               std::optional<std::int64_t> at_ms = std::nullopt);
-  // Staff: the newest import of each instrument and version, by instrument.
+  // Every signed-in user, a patient's kiosk included (the texts its patient reads; no
+  // patient data): the newest import of each instrument and version, by instrument.
   Result<std::vector<ImportedDefinition>> list(const Principal& who) const;
   // `built_in` with the texts of the newest import of each instrument whose version is
   // the built-in one (imports of other versions are kept and not applied).

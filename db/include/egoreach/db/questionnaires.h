@@ -1,6 +1,7 @@
 #pragma once
-// Questionnaire responses: the item answers and the computed scores of one completed
-// instrument (the scoring itself belongs to the questionnaire module).
+// Questionnaire responses: the item answers and the scores of one completed instrument.
+// The repository scores the answers itself with core's scorer on the built-in definition
+// of the instrument and version, so a stored score always follows from its answers.
 
 #include <cstdint>
 #include <map>
@@ -20,7 +21,9 @@ struct QuestionnaireResponseData {
   std::string instrument;                 // e.g. "sus", "veq"
   std::string instrument_version;         // e.g. "1.0"
   std::map<std::string, double> answers;  // item id -> answer on the instrument's scale
-  std::map<std::string, double> scores;   // scale id -> score
+  // Scale id -> score. On create, optional: each one given must be a score of the
+  // instrument equal to the scorer's; every score the scorer computes is stored.
+  std::map<std::string, double> scores;
 };
 
 struct QuestionnaireResponse {
@@ -33,7 +36,9 @@ class QuestionnaireRepository {
  public:
   explicit QuestionnaireRepository(const Database& db) : db_(db) {}
 
-  // Staff, or the kiosk of that patient (who answers).
+  // Staff, or the kiosk of that patient (who answers). Refused, with nothing written,
+  // unless the instrument and version are built in and the answers score (every item
+  // answered or credited, on its range; errors name the item or the score).
   Result<std::int64_t> create(const Principal& who, const QuestionnaireResponseData& data,
                               std::optional<std::int64_t> at_ms = std::nullopt);
   Result<std::vector<QuestionnaireResponse>> list_for_patient(const Principal& who,

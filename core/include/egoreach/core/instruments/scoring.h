@@ -32,6 +32,16 @@ struct ScoredAnswers {
 
 Result<ScoredAnswers> score_answers(const Instrument& instrument, const Answers& answers);
 
+// The same checks of the answers given and the same credits, for an answer set still
+// being entered: an unanswered item is no error, and `scores` holds only the scores whose
+// items (and scores) all have a value, in definition order (a form's running sub-totals).
+Result<ScoredAnswers> score_available(const Instrument& instrument, const Answers& answers);
+
+// The lowest and highest value of each score, by id: the scores of every item at its
+// lowest scored value, and at its highest (a reversed item answered max, min). Exact for
+// sums and means with a linear transform, which is every rule the format has.
+std::map<std::string, std::pair<double, double>> score_ranges(const Instrument& instrument);
+
 // "a,b,..." with one entry per item in the instrument's order; an empty entry is an
 // unanswered item (which a credit rule may fill). Errors name the item.
 Result<Answers> parse_answer_list(const Instrument& instrument, std::string_view list);
