@@ -30,8 +30,14 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   admin/audit_log_model.cpp
   admin/admin_page.cpp
   admin/restore_backup.cpp
+  kiosk/due_questionnaires.cpp
   kiosk/kiosk_page.cpp
+  kiosk/kiosk_questionnaire.cpp
+  questionnaires/clinic_catalogue.cpp
+  questionnaires/instrument_form.cpp
+  questionnaires/item_input.cpp
   questionnaires/questionnaires_page.cpp
+  questionnaires/score_names.cpp
   main_window.cpp
   settings/dashboard_settings.cpp
 )

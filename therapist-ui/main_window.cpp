@@ -63,7 +63,7 @@ void MainWindow::build_staff_pages(db::PasswordCost cost) {
   program_ = new ProgramPage(context_, GameProcess::list_games(context_.play_executable));
   progress_ = new ProgressPage(context_);
   session_ = new SessionPage(context_);
-  questionnaires_ = new QuestionnairesPage;
+  questionnaires_ = new QuestionnairesPage(context_);
   for (QWidget* page : std::initializer_list<QWidget*>{patients_, patient_, calibration_, program_,
                                                        progress_, session_, questionnaires_})
     stack_->addWidget(page);
@@ -90,6 +90,10 @@ void MainWindow::build_staff_pages(db::PasswordCost cost) {
   connect(patient_, &PatientPage::progress_requested, this, [this](std::int64_t id) {
     progress_->show_patient(id);
     show_widget(progress_);
+  });
+  connect(patient_, &PatientPage::questionnaires_requested, this, [this](std::int64_t id) {
+    questionnaires_->show_patient(id);
+    show_widget(questionnaires_);
   });
   connect(patient_, &PatientPage::session_opened, this, &MainWindow::open_session);
   connect(patient_, &PatientPage::archive_changed, this, [this] { patients_->reload(); });
@@ -183,6 +187,7 @@ bool MainWindow::show_page(const QString& name) {
       current_patient_ = list.value().front().id;
   }
   if (name == QStringLiteral("questionnaires")) {
+    questionnaires_->show_patient(current_patient_);
     show_widget(questionnaires_);
     return true;
   }

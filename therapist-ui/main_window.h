@@ -1,8 +1,8 @@
 #pragma once
 // The dashboard's window. Staff see the patient list, a patient's overview, program,
-// progress and session pages, the questionnaires slot and, for administrators, the
-// administration; a patient kiosk sees only its prescribed session. The screen locks after
-// the idle time of the settings, hiding every page behind the lock page.
+// progress, session and questionnaires pages and, for administrators, the
+// administration; a patient kiosk sees only its prescribed session and its questionnaires. The
+// screen locks after the idle time of the settings, hiding every page behind the lock page.
 
 #include <cstdint>
 
@@ -56,6 +56,7 @@ class MainWindow : public QMainWindow {
   SessionPage* session_page() const { return session_; }
   AdminPage* admin_page() const { return admin_; }
   KioskPage* kiosk_page() const { return kiosk_; }
+  QuestionnairesPage* questionnaires_page() const { return questionnaires_; }
   LockPage* lock_page() const { return lock_; }
 
  signals:

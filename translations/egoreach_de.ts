@@ -670,6 +670,44 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::InstrumentForm</name>
+    <message>
+        <source>Official wording of the instrument.</source>
+        <translation>Offizieller Wortlaut des Instruments.</translation>
+    </message>
+    <message>
+        <source>Item texts in our own words, not the authors&apos; wording.</source>
+        <translation>Itemtexte in eigenen Worten, nicht im Wortlaut der Autoren.</translation>
+    </message>
+    <message>
+        <source>Unconfirmed in the published sources, the scores depend on it:</source>
+        <translation>In den veröffentlichten Quellen nicht bestätigt, die Werte hängen davon ab:</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Werte</translation>
+    </message>
+    <message>
+        <source>unconfirmed, see the note above</source>
+        <translation>unbestätigt, siehe Hinweis oben</translation>
+    </message>
+    <message>
+        <source>No answer: every item needs one.</source>
+        <translation>Keine Antwort: jedes Item braucht eine.</translation>
+    </message>
+    <message>
+        <source>Some items have no answer.</source>
+        <translation>Einige Items haben keine Antwort.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ItemInput</name>
+    <message>
+        <source>not entered</source>
+        <translation>nicht eingegeben</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
@@ -690,6 +728,45 @@
     <message>
         <source>The session is running…</source>
         <translation>Die Sitzung läuft…</translation>
+    </message>
+    <message>
+        <source>The questionnaire is not available.</source>
+        <translation>Der Fragebogen ist nicht verfügbar.</translation>
+    </message>
+    <message>
+        <source>Thank you, your answers are saved.</source>
+        <translation>Danke, Ihre Antworten sind gespeichert.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::KioskQuestionnaire</name>
+    <message>
+        <source>Thank you! Send your answers?</source>
+        <translation>Danke! Ihre Antworten senden?</translation>
+    </message>
+    <message>
+        <source>You can go back to change an answer.</source>
+        <translation>Sie können zurückgehen, um eine Antwort zu ändern.</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>Send my answers</source>
+        <translation>Meine Antworten senden</translation>
+    </message>
+    <message>
+        <source>Question %1 of %2</source>
+        <translation>Frage %1 von %2</translation>
+    </message>
+    <message>
+        <source>Please choose an answer.</source>
+        <translation>Bitte wählen Sie eine Antwort.</translation>
     </message>
 </context>
 <context>
@@ -1296,6 +1373,10 @@ Kalibriert am %2</translation>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Verzerrung: %1, Stärke %2, Wirkungsbereich %3 m</translation>
     </message>
+    <message>
+        <source>&amp;Questionnaires and scales…</source>
+        <translation>&amp;Fragebögen und Skalen…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1414,12 +1495,175 @@ Kalibriert am %2</translation>
         <source>SPARC</source>
         <translation>SPARC</translation>
     </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales</source>
+        <translation>Fragebögen und Skalen</translation>
+    </message>
+    <message>
+        <source>credited</source>
+        <translation>angerechnet</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical scale is recorded yet.</source>
+        <translation>Noch kein Fragebogen und keine klinische Skala erfasst.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
-        <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation>Fragebögen, klinische Skalen und der PDF-Bericht sind nicht Teil dieser Version. Mit egoreach-cli erfasste Antworten bleiben erhalten und erscheinen hier.</translation>
+        <source>Instrument</source>
+        <translation>Instrument</translation>
+    </message>
+    <message>
+        <source>&amp;Enter…</source>
+        <translation>&amp;Erfassen…</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>&amp;Instrument:</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seite</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Werte</translation>
+    </message>
+    <message>
+        <source>Recorded questionnaires and scales</source>
+        <translation>Erfasste Fragebögen und Skalen</translation>
+    </message>
+    <message>
+        <source>&amp;Date:</source>
+        <translation>&amp;Datum:</translation>
+    </message>
+    <message>
+        <source>Side tested</source>
+        <translation>Getestete Seite</translation>
+    </message>
+    <message>
+        <source>Assessor:</source>
+        <translation>Untersucher:</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales of %1</source>
+        <translation>Fragebögen und Skalen von %1</translation>
+    </message>
+    <message>
+        <source>Side &amp;tested:</source>
+        <translation>Ge&amp;testete Seite:</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ScoreNames</name>
+    <message>
+        <source>Total</source>
+        <translation>Gesamt</translation>
+    </message>
+    <message>
+        <source>Ownership</source>
+        <translation>Eigentümerschaft</translation>
+    </message>
+    <message>
+        <source>Agency</source>
+        <translation>Handlungsurheberschaft</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Veränderung</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Aussehen</translation>
+    </message>
+    <message>
+        <source>Response</source>
+        <translation>Reaktion</translation>
+    </message>
+    <message>
+        <source>Multi-sensory</source>
+        <translation>Multisensorisch</translation>
+    </message>
+    <message>
+        <source>Embodiment</source>
+        <translation>Verkörperung</translation>
+    </message>
+    <message>
+        <source>Interest/enjoyment</source>
+        <translation>Interesse/Vergnügen</translation>
+    </message>
+    <message>
+        <source>Perceived competence</source>
+        <translation>Wahrgenommene Kompetenz</translation>
+    </message>
+    <message>
+        <source>Effort/importance</source>
+        <translation>Anstrengung/Wichtigkeit</translation>
+    </message>
+    <message>
+        <source>Pressure/tension</source>
+        <translation>Druck/Anspannung</translation>
+    </message>
+    <message>
+        <source>A. Shoulder, elbow, forearm</source>
+        <translation>A. Schulter, Ellbogen, Unterarm</translation>
+    </message>
+    <message>
+        <source>B. Wrist</source>
+        <translation>B. Handgelenk</translation>
+    </message>
+    <message>
+        <source>C. Hand</source>
+        <translation>C. Hand</translation>
+    </message>
+    <message>
+        <source>D. Coordination, speed</source>
+        <translation>D. Koordination, Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Grasp</source>
+        <translation>Greifen</translation>
+    </message>
+    <message>
+        <source>Grip</source>
+        <translation>Griff</translation>
+    </message>
+    <message>
+        <source>Pinch</source>
+        <translation>Pinzettengriff</translation>
+    </message>
+    <message>
+        <source>Gross movement</source>
+        <translation>Grobmotorik</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Linke Hand</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Rechte Hand</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Erkannt</translation>
     </message>
 </context>
 <context>

@@ -670,6 +670,44 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::InstrumentForm</name>
+    <message>
+        <source>Official wording of the instrument.</source>
+        <translation>Official wording of the instrument.</translation>
+    </message>
+    <message>
+        <source>Item texts in our own words, not the authors&apos; wording.</source>
+        <translation>Item texts in our own words, not the authors&apos; wording.</translation>
+    </message>
+    <message>
+        <source>Unconfirmed in the published sources, the scores depend on it:</source>
+        <translation>Unconfirmed in the published sources, the scores depend on it:</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Scores</translation>
+    </message>
+    <message>
+        <source>unconfirmed, see the note above</source>
+        <translation>unconfirmed, see the note above</translation>
+    </message>
+    <message>
+        <source>No answer: every item needs one.</source>
+        <translation>No answer: every item needs one.</translation>
+    </message>
+    <message>
+        <source>Some items have no answer.</source>
+        <translation>Some items have no answer.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ItemInput</name>
+    <message>
+        <source>not entered</source>
+        <translation>not entered</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
@@ -690,6 +728,45 @@
     <message>
         <source>The session is running…</source>
         <translation>The session is running…</translation>
+    </message>
+    <message>
+        <source>The questionnaire is not available.</source>
+        <translation>The questionnaire is not available.</translation>
+    </message>
+    <message>
+        <source>Thank you, your answers are saved.</source>
+        <translation>Thank you, your answers are saved.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::KioskQuestionnaire</name>
+    <message>
+        <source>Thank you! Send your answers?</source>
+        <translation>Thank you! Send your answers?</translation>
+    </message>
+    <message>
+        <source>You can go back to change an answer.</source>
+        <translation>You can go back to change an answer.</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Next</translation>
+    </message>
+    <message>
+        <source>Send my answers</source>
+        <translation>Send my answers</translation>
+    </message>
+    <message>
+        <source>Question %1 of %2</source>
+        <translation>Question %1 of %2</translation>
+    </message>
+    <message>
+        <source>Please choose an answer.</source>
+        <translation>Please choose an answer.</translation>
     </message>
 </context>
 <context>
@@ -1296,6 +1373,10 @@ Calibrated %2</translation>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Distortion: %1, strength %2, action range %3 m</translation>
     </message>
+    <message>
+        <source>&amp;Questionnaires and scales…</source>
+        <translation>&amp;Questionnaires and scales…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1414,12 +1495,175 @@ Calibrated %2</translation>
         <source>SPARC</source>
         <translation>SPARC</translation>
     </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sessions</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales</source>
+        <translation>Questionnaires and scales</translation>
+    </message>
+    <message>
+        <source>credited</source>
+        <translation>credited</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical scale is recorded yet.</source>
+        <translation>No questionnaire or clinical scale is recorded yet.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
-        <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</translation>
+        <source>Instrument</source>
+        <translation>Instrument</translation>
+    </message>
+    <message>
+        <source>&amp;Enter…</source>
+        <translation>&amp;Enter…</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>&amp;Instrument:</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Side</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Scores</translation>
+    </message>
+    <message>
+        <source>Recorded questionnaires and scales</source>
+        <translation>Recorded questionnaires and scales</translation>
+    </message>
+    <message>
+        <source>&amp;Date:</source>
+        <translation>&amp;Date:</translation>
+    </message>
+    <message>
+        <source>Side tested</source>
+        <translation>Side tested</translation>
+    </message>
+    <message>
+        <source>Assessor:</source>
+        <translation>Assessor:</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancel</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Save</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales of %1</source>
+        <translation>Questionnaires and scales of %1</translation>
+    </message>
+    <message>
+        <source>Side &amp;tested:</source>
+        <translation>Side &amp;tested:</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ScoreNames</name>
+    <message>
+        <source>Total</source>
+        <translation>Total</translation>
+    </message>
+    <message>
+        <source>Ownership</source>
+        <translation>Ownership</translation>
+    </message>
+    <message>
+        <source>Agency</source>
+        <translation>Agency</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Change</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Appearance</translation>
+    </message>
+    <message>
+        <source>Response</source>
+        <translation>Response</translation>
+    </message>
+    <message>
+        <source>Multi-sensory</source>
+        <translation>Multi-sensory</translation>
+    </message>
+    <message>
+        <source>Embodiment</source>
+        <translation>Embodiment</translation>
+    </message>
+    <message>
+        <source>Interest/enjoyment</source>
+        <translation>Interest/enjoyment</translation>
+    </message>
+    <message>
+        <source>Perceived competence</source>
+        <translation>Perceived competence</translation>
+    </message>
+    <message>
+        <source>Effort/importance</source>
+        <translation>Effort/importance</translation>
+    </message>
+    <message>
+        <source>Pressure/tension</source>
+        <translation>Pressure/tension</translation>
+    </message>
+    <message>
+        <source>A. Shoulder, elbow, forearm</source>
+        <translation>A. Shoulder, elbow, forearm</translation>
+    </message>
+    <message>
+        <source>B. Wrist</source>
+        <translation>B. Wrist</translation>
+    </message>
+    <message>
+        <source>C. Hand</source>
+        <translation>C. Hand</translation>
+    </message>
+    <message>
+        <source>D. Coordination, speed</source>
+        <translation>D. Coordination, speed</translation>
+    </message>
+    <message>
+        <source>Grasp</source>
+        <translation>Grasp</translation>
+    </message>
+    <message>
+        <source>Grip</source>
+        <translation>Grip</translation>
+    </message>
+    <message>
+        <source>Pinch</source>
+        <translation>Pinch</translation>
+    </message>
+    <message>
+        <source>Gross movement</source>
+        <translation>Gross movement</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Left hand</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Right hand</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Detected</translation>
     </message>
 </context>
 <context>

@@ -670,6 +670,44 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::InstrumentForm</name>
+    <message>
+        <source>Official wording of the instrument.</source>
+        <translation>Formulation officielle de l’instrument.</translation>
+    </message>
+    <message>
+        <source>Item texts in our own words, not the authors&apos; wording.</source>
+        <translation>Textes des items dans nos propres mots, pas la formulation des auteurs.</translation>
+    </message>
+    <message>
+        <source>Unconfirmed in the published sources, the scores depend on it:</source>
+        <translation>Non confirmé par les sources publiées, les scores en dépendent :</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Scores</translation>
+    </message>
+    <message>
+        <source>unconfirmed, see the note above</source>
+        <translation>non confirmé, voir la note ci-dessus</translation>
+    </message>
+    <message>
+        <source>No answer: every item needs one.</source>
+        <translation>Pas de réponse : chaque item en demande une.</translation>
+    </message>
+    <message>
+        <source>Some items have no answer.</source>
+        <translation>Certains items n’ont pas de réponse.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ItemInput</name>
+    <message>
+        <source>not entered</source>
+        <translation>non saisi</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
@@ -690,6 +728,45 @@
     <message>
         <source>The session is running…</source>
         <translation>La séance est en cours…</translation>
+    </message>
+    <message>
+        <source>The questionnaire is not available.</source>
+        <translation>Le questionnaire n’est pas disponible.</translation>
+    </message>
+    <message>
+        <source>Thank you, your answers are saved.</source>
+        <translation>Merci, vos réponses sont enregistrées.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::KioskQuestionnaire</name>
+    <message>
+        <source>Thank you! Send your answers?</source>
+        <translation>Merci ! Envoyer vos réponses ?</translation>
+    </message>
+    <message>
+        <source>You can go back to change an answer.</source>
+        <translation>Vous pouvez revenir en arrière pour changer une réponse.</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Retour</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Suivant</translation>
+    </message>
+    <message>
+        <source>Send my answers</source>
+        <translation>Envoyer mes réponses</translation>
+    </message>
+    <message>
+        <source>Question %1 of %2</source>
+        <translation>Question %1 sur %2</translation>
+    </message>
+    <message>
+        <source>Please choose an answer.</source>
+        <translation>Veuillez choisir une réponse.</translation>
     </message>
 </context>
 <context>
@@ -1296,6 +1373,10 @@ Calibré le %2</translation>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Distorsion : %1, force %2, portée d’action %3 m</translation>
     </message>
+    <message>
+        <source>&amp;Questionnaires and scales…</source>
+        <translation>&amp;Questionnaires et échelles…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1414,12 +1495,175 @@ Calibré le %2</translation>
         <source>SPARC</source>
         <translation>SPARC</translation>
     </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Séances</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales</source>
+        <translation>Questionnaires et échelles</translation>
+    </message>
+    <message>
+        <source>credited</source>
+        <translation>crédité</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical scale is recorded yet.</source>
+        <translation>Aucun questionnaire ni échelle clinique n’est encore enregistré.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
-        <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation>Les questionnaires, les échelles cliniques et le rapport PDF ne font pas partie de cette version. Les réponses enregistrées avec egoreach-cli sont conservées et apparaîtront ici.</translation>
+        <source>Instrument</source>
+        <translation>Instrument</translation>
+    </message>
+    <message>
+        <source>&amp;Enter…</source>
+        <translation>&amp;Saisir…</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>&amp;Instrument :</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Côté</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Scores</translation>
+    </message>
+    <message>
+        <source>Recorded questionnaires and scales</source>
+        <translation>Questionnaires et échelles enregistrés</translation>
+    </message>
+    <message>
+        <source>&amp;Date:</source>
+        <translation>&amp;Date :</translation>
+    </message>
+    <message>
+        <source>Side tested</source>
+        <translation>Côté testé</translation>
+    </message>
+    <message>
+        <source>Assessor:</source>
+        <translation>Évaluateur :</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales of %1</source>
+        <translation>Questionnaires et échelles de %1</translation>
+    </message>
+    <message>
+        <source>Side &amp;tested:</source>
+        <translation>Côté &amp;testé :</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ScoreNames</name>
+    <message>
+        <source>Total</source>
+        <translation>Total</translation>
+    </message>
+    <message>
+        <source>Ownership</source>
+        <translation>Appropriation</translation>
+    </message>
+    <message>
+        <source>Agency</source>
+        <translation>Agentivité</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Changement</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Apparence</translation>
+    </message>
+    <message>
+        <source>Response</source>
+        <translation>Réponse</translation>
+    </message>
+    <message>
+        <source>Multi-sensory</source>
+        <translation>Multisensoriel</translation>
+    </message>
+    <message>
+        <source>Embodiment</source>
+        <translation>Incarnation</translation>
+    </message>
+    <message>
+        <source>Interest/enjoyment</source>
+        <translation>Intérêt/plaisir</translation>
+    </message>
+    <message>
+        <source>Perceived competence</source>
+        <translation>Compétence perçue</translation>
+    </message>
+    <message>
+        <source>Effort/importance</source>
+        <translation>Effort/importance</translation>
+    </message>
+    <message>
+        <source>Pressure/tension</source>
+        <translation>Pression/tension</translation>
+    </message>
+    <message>
+        <source>A. Shoulder, elbow, forearm</source>
+        <translation>A. Épaule, coude, avant-bras</translation>
+    </message>
+    <message>
+        <source>B. Wrist</source>
+        <translation>B. Poignet</translation>
+    </message>
+    <message>
+        <source>C. Hand</source>
+        <translation>C. Main</translation>
+    </message>
+    <message>
+        <source>D. Coordination, speed</source>
+        <translation>D. Coordination, vitesse</translation>
+    </message>
+    <message>
+        <source>Grasp</source>
+        <translation>Saisie</translation>
+    </message>
+    <message>
+        <source>Grip</source>
+        <translation>Prise</translation>
+    </message>
+    <message>
+        <source>Pinch</source>
+        <translation>Pince</translation>
+    </message>
+    <message>
+        <source>Gross movement</source>
+        <translation>Mouvement global</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Main gauche</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Main droite</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Détecté</translation>
     </message>
 </context>
 <context>

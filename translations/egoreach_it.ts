@@ -670,6 +670,44 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::InstrumentForm</name>
+    <message>
+        <source>Official wording of the instrument.</source>
+        <translation>Formulazione ufficiale dello strumento.</translation>
+    </message>
+    <message>
+        <source>Item texts in our own words, not the authors&apos; wording.</source>
+        <translation>Testi degli item con parole nostre, non la formulazione degli autori.</translation>
+    </message>
+    <message>
+        <source>Unconfirmed in the published sources, the scores depend on it:</source>
+        <translation>Non confermato dalle fonti pubblicate, i punteggi ne dipendono:</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Punteggi</translation>
+    </message>
+    <message>
+        <source>unconfirmed, see the note above</source>
+        <translation>non confermato, vedere la nota sopra</translation>
+    </message>
+    <message>
+        <source>No answer: every item needs one.</source>
+        <translation>Nessuna risposta: ogni item ne richiede una.</translation>
+    </message>
+    <message>
+        <source>Some items have no answer.</source>
+        <translation>Alcuni item non hanno risposta.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ItemInput</name>
+    <message>
+        <source>not entered</source>
+        <translation>non inserito</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::KioskPage</name>
     <message>
         <source>Hello! Today&apos;s exercises</source>
@@ -690,6 +728,45 @@
     <message>
         <source>The session is running…</source>
         <translation>La seduta è in corso…</translation>
+    </message>
+    <message>
+        <source>The questionnaire is not available.</source>
+        <translation>Il questionario non è disponibile.</translation>
+    </message>
+    <message>
+        <source>Thank you, your answers are saved.</source>
+        <translation>Grazie, le sue risposte sono salvate.</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::KioskQuestionnaire</name>
+    <message>
+        <source>Thank you! Send your answers?</source>
+        <translation>Grazie! Inviare le risposte?</translation>
+    </message>
+    <message>
+        <source>You can go back to change an answer.</source>
+        <translation>Può tornare indietro per cambiare una risposta.</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Indietro</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Avanti</translation>
+    </message>
+    <message>
+        <source>Send my answers</source>
+        <translation>Invia le mie risposte</translation>
+    </message>
+    <message>
+        <source>Question %1 of %2</source>
+        <translation>Domanda %1 di %2</translation>
+    </message>
+    <message>
+        <source>Please choose an answer.</source>
+        <translation>Scelga una risposta, per favore.</translation>
     </message>
 </context>
 <context>
@@ -1296,6 +1373,10 @@ Calibrato il %2</translation>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Distorsione: %1, forza %2, raggio d’azione %3 m</translation>
     </message>
+    <message>
+        <source>&amp;Questionnaires and scales…</source>
+        <translation>&amp;Questionari e scale…</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::ProgramPage</name>
@@ -1414,12 +1495,175 @@ Calibrato il %2</translation>
         <source>SPARC</source>
         <translation>SPARC</translation>
     </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sedute</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales</source>
+        <translation>Questionari e scale</translation>
+    </message>
+    <message>
+        <source>credited</source>
+        <translation>accreditato</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical scale is recorded yet.</source>
+        <translation>Nessun questionario o scala clinica ancora registrato.</translation>
+    </message>
 </context>
 <context>
     <name>egoreach::ui::QuestionnairesPage</name>
     <message>
-        <source>Questionnaires, clinical scales and the PDF report are not part of this version. Answers recorded with egoreach-cli are kept and will appear here.</source>
-        <translation>Questionari, scale cliniche e il rapporto PDF non fanno parte di questa versione. Le risposte registrate con egoreach-cli sono conservate e appariranno qui.</translation>
+        <source>Instrument</source>
+        <translation>Strumento</translation>
+    </message>
+    <message>
+        <source>&amp;Enter…</source>
+        <translation>&amp;Inserisci…</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>S&amp;trumento:</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lato</translation>
+    </message>
+    <message>
+        <source>Scores</source>
+        <translation>Punteggi</translation>
+    </message>
+    <message>
+        <source>Recorded questionnaires and scales</source>
+        <translation>Questionari e scale registrati</translation>
+    </message>
+    <message>
+        <source>&amp;Date:</source>
+        <translation>&amp;Data:</translation>
+    </message>
+    <message>
+        <source>Side tested</source>
+        <translation>Lato testato</translation>
+    </message>
+    <message>
+        <source>Assessor:</source>
+        <translation>Valutatore:</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Salva</translation>
+    </message>
+    <message>
+        <source>Questionnaires and scales of %1</source>
+        <translation>Questionari e scale di %1</translation>
+    </message>
+    <message>
+        <source>Side &amp;tested:</source>
+        <translation>Lato &amp;testato:</translation>
+    </message>
+</context>
+<context>
+    <name>egoreach::ui::ScoreNames</name>
+    <message>
+        <source>Total</source>
+        <translation>Totale</translation>
+    </message>
+    <message>
+        <source>Ownership</source>
+        <translation>Appartenenza</translation>
+    </message>
+    <message>
+        <source>Agency</source>
+        <translation>Agentività</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Cambiamento</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Aspetto</translation>
+    </message>
+    <message>
+        <source>Response</source>
+        <translation>Risposta</translation>
+    </message>
+    <message>
+        <source>Multi-sensory</source>
+        <translation>Multisensoriale</translation>
+    </message>
+    <message>
+        <source>Embodiment</source>
+        <translation>Incarnazione</translation>
+    </message>
+    <message>
+        <source>Interest/enjoyment</source>
+        <translation>Interesse/piacere</translation>
+    </message>
+    <message>
+        <source>Perceived competence</source>
+        <translation>Competenza percepita</translation>
+    </message>
+    <message>
+        <source>Effort/importance</source>
+        <translation>Impegno/importanza</translation>
+    </message>
+    <message>
+        <source>Pressure/tension</source>
+        <translation>Pressione/tensione</translation>
+    </message>
+    <message>
+        <source>A. Shoulder, elbow, forearm</source>
+        <translation>A. Spalla, gomito, avambraccio</translation>
+    </message>
+    <message>
+        <source>B. Wrist</source>
+        <translation>B. Polso</translation>
+    </message>
+    <message>
+        <source>C. Hand</source>
+        <translation>C. Mano</translation>
+    </message>
+    <message>
+        <source>D. Coordination, speed</source>
+        <translation>D. Coordinazione, velocità</translation>
+    </message>
+    <message>
+        <source>Grasp</source>
+        <translation>Presa</translation>
+    </message>
+    <message>
+        <source>Grip</source>
+        <translation>Impugnatura</translation>
+    </message>
+    <message>
+        <source>Pinch</source>
+        <translation>Pinza</translation>
+    </message>
+    <message>
+        <source>Gross movement</source>
+        <translation>Movimento grossolano</translation>
+    </message>
+    <message>
+        <source>Left hand</source>
+        <translation>Mano sinistra</translation>
+    </message>
+    <message>
+        <source>Right hand</source>
+        <translation>Mano destra</translation>
+    </message>
+    <message>
+        <source>Detected</source>
+        <translation>Rilevato</translation>
     </message>
 </context>
 <context>

@@ -5,16 +5,19 @@
 #include <QAccessible>
 #include <QApplication>
 #include <QComboBox>
+#include <QRadioButton>
 #include <QTabWidget>
 #include <QtTest>
 
 #include "admin/admin_page.h"
 #include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
+#include "kiosk/kiosk_page.h"
 #include "login/first_run_dialog.h"
 #include "login/login_dialog.h"
 #include "main_window.h"
 #include "patients/patient_form.h"
+#include "questionnaires/questionnaires_page.h"
 #include "ui_test_support.h"
 
 using namespace egoreach;
@@ -70,6 +73,24 @@ void check_named_and_reachable(QWidget* window, const QString& where) {
     }
     QTest::keyClick(focused ? focused : window, Qt::Key_Tab);
   }
+  // A row of radio buttons is one Tab stop, its values reached with the arrow keys (the
+  // platform's convention): from a reached button, the arrows must reach every sibling.
+  for (QWidget* w : all) {
+    if (reached.contains(w) || !qobject_cast<QRadioButton*>(w))
+      continue;
+    for (QRadioButton* sibling : w->parentWidget()->findChildren<QRadioButton*>()) {
+      if (!reached.contains(sibling))
+        continue;
+      sibling->setFocus(Qt::TabFocusReason);
+      for (const Qt::Key key : {Qt::Key_Right, Qt::Key_Down, Qt::Key_Left, Qt::Key_Up}) {
+        for (int i = 0; i < 12; ++i) {
+          QTest::keyClick(QApplication::focusWidget(), key);
+          reached.insert(QApplication::focusWidget());
+        }
+      }
+      break;
+    }
+  }
   for (QWidget* w : all)
     QVERIFY2(reached.contains(w), qPrintable(where + ": Tab never reaches " + describe(w)));
 }
@@ -101,6 +122,13 @@ class TestUiAccessibility : public QObject {
                              "questionnaires"}) {
       QVERIFY2(window.show_page(QString::fromLatin1(page)), page);
       check_named_and_reachable(&window, QString::fromLatin1(page));
+    }
+    // The forms an instrument's definition generates: radio buttons, spin boxes.
+    for (const char* instrument : {"fugl_meyer_ue", "box_and_block", "characterisation"}) {
+      QVERIFY(window.show_page(QStringLiteral("questionnaires")));
+      QVERIFY2(window.questionnaires_page()->begin_entry(instrument), instrument);
+      check_named_and_reachable(&window, QString::fromLatin1(instrument));
+      window.questionnaires_page()->cancel();
     }
     QVERIFY(window.show_page(QStringLiteral("admin")));
     auto* tabs = window.admin_page()->findChild<QTabWidget*>();
@@ -137,10 +165,26 @@ class TestUiAccessibility : public QObject {
     program.name = "p";
     program.games = {"reaching", "self-touch"};
     QVERIFY(db::ProgramRepository(clinic.database()).create(clinic.therapist, program));
+    {
+      MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      check_named_and_reachable(&window, QStringLiteral("kiosk"));
+    }
+    // After a completed session: the VEQ, one item per screen.
+    auto program_id = db::ProgramRepository(clinic.database())
+                          .active_for_patient(clinic.therapist, clinic.patient_id)
+                          .value()
+                          ->id;
+    db::SessionRepository sessions(clinic.database());
+    auto s = sessions.start(clinic.therapist, clinic.patient_id, program_id, "reaching");
+    QVERIFY(s);
+    QVERIFY(sessions.finish(clinic.therapist, s.value(), db::SessionStatus::kCompleted));
     MainWindow window(clinic.context(clinic.kiosk), TestClinic::cost());
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    check_named_and_reachable(&window, QStringLiteral("kiosk"));
+    QVERIFY(window.kiosk_page()->questionnaire());
+    check_named_and_reachable(&window, QStringLiteral("kiosk questionnaire"));
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <QLabel>
 #include <QPushButton>
+#include <QStackedWidget>
 #include <QVBoxLayout>
 
 #include "common/display_text.h"
@@ -10,13 +11,22 @@
 #include "egoreach/db/patients.h"
 #include "egoreach/db/program_gain.h"
 #include "egoreach/db/programs.h"
+#include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
+#include "kiosk/due_questionnaires.h"
+#include "kiosk/kiosk_questionnaire.h"
+#include "questionnaires/clinic_catalogue.h"
 
 namespace egoreach::ui {
 
 KioskPage::KioskPage(const DashboardContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
-  auto* layout = new QVBoxLayout(this);
+  auto* outer = new QVBoxLayout(this);
+  stack_ = new QStackedWidget;
+  outer->addWidget(stack_);
+  home_ = new QWidget;
+  stack_->addWidget(home_);
+  auto* layout = new QVBoxLayout(home_);
   layout->addStretch();
   auto* title = page_title(1.8);
   const QFont big = title->font();
@@ -59,7 +69,52 @@ KioskPage::KioskPage(const DashboardContext& context, QWidget* parent)
     status_->setText(text);
     for (QPushButton* b : buttons_)
       b->setEnabled(true);
+    if (ok)
+      ask_due_questionnaire();
   });
+  ask_due_questionnaire();
+}
+
+void KioskPage::ask_due_questionnaire() {
+  const std::int64_t patient = context_.principal.patient_id.value_or(0);
+  auto due = due_questionnaires(*context_.database, context_.principal, patient);
+  if (!due || due.value().empty()) {
+    if (!due)
+      status_->setText(qs(due.error()));
+    return;
+  }
+  auto catalogue = clinic_catalogue(context_);
+  const instruments::Instrument* in =
+      catalogue ? catalogue.value().find(due.value().front().instrument) : nullptr;
+  if (in == nullptr) {
+    status_->setText(catalogue ? tr("The questionnaire is not available.") : qs(catalogue.error()));
+    return;
+  }
+  delete questionnaire_;
+  questionnaire_ = new KioskQuestionnaire(*in, instrument_language());
+  questionnaire_session_ = due.value().front().session_id;
+  stack_->addWidget(questionnaire_);
+  stack_->setCurrentWidget(questionnaire_);
+  connect(questionnaire_, &KioskQuestionnaire::confirmed, this, &KioskPage::stored);
+}
+
+void KioskPage::stored(const instruments::Answers& answers) {
+  db::QuestionnaireResponseData r;
+  r.patient_id = context_.principal.patient_id.value_or(0);
+  r.session_id = questionnaire_session_;
+  r.instrument = questionnaire_->instrument().id;
+  r.instrument_version = questionnaire_->instrument().version;
+  r.answers = answers;
+  auto created = db::QuestionnaireRepository(*context_.database).create(context_.principal, r);
+  if (!created) {
+    questionnaire_->show_problem(qs(created.error()));  // the answers stay on screen
+    return;
+  }
+  stack_->setCurrentWidget(home_);
+  questionnaire_->deleteLater();
+  questionnaire_ = nullptr;
+  status_->setText(tr("Thank you, your answers are saved."));
+  ask_due_questionnaire();
 }
 
 KioskPage::~KioskPage() = default;

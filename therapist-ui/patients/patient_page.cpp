@@ -102,6 +102,9 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   head->addWidget(calibration);
   head->addWidget(program);
   head->addWidget(progress);
+  auto* scales = new QPushButton(tr("&Questionnaires and scales…"));
+  scales->setObjectName(QStringLiteral("open_questionnaires"));
+  head->addWidget(scales);
   archive_ = new QPushButton;
   archive_->setObjectName(QStringLiteral("archive_patient"));
   head->addWidget(archive_);
@@ -179,6 +182,8 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
           [this] { emit calibration_requested(patient_id_); });
   connect(program, &QPushButton::clicked, this, [this] { emit program_requested(patient_id_); });
   connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
+  connect(scales, &QPushButton::clicked, this,
+          [this] { emit questionnaires_requested(patient_id_); });
   connect(archive_, &QPushButton::clicked, this, [this] { toggle_archived(); });
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());

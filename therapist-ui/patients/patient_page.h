@@ -47,6 +47,7 @@ class PatientPage : public QWidget {
   void calibration_requested(std::int64_t patient_id);
   void program_requested(std::int64_t patient_id);
   void progress_requested(std::int64_t patient_id);
+  void questionnaires_requested(std::int64_t patient_id);
   void session_opened(std::int64_t session_id);
   void archive_changed(std::int64_t patient_id);
 
