@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 
 "$build/bin/egoreach-cli" demo --db "$work/clinic.sqlite" >/dev/null
 mkdir -p "$out"
-for page in patients patient calibration program progress session admin questionnaires; do
+for page in patients patient calibration program progress scores session admin questionnaires; do
   # English, whatever the machine's language.
   LANG=C.UTF-8 LC_ALL=C.UTF-8 xvfb-run -a -s "-screen 0 1280x1024x24" \
     "$build/bin/egoreach" --db "$work/clinic.sqlite" --screenshot "$out/$page.png" --page "$page"

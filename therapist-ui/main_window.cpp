@@ -5,6 +5,7 @@
 #include <QMenuBar>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTabWidget>
 
 #include "admin/admin_page.h"
 #include "calibration/calibration_page.h"
@@ -214,8 +215,9 @@ bool MainWindow::show_page(const QString& name) {
     show_widget(program_);
     return true;
   }
-  if (name == QStringLiteral("progress")) {
+  if (name == QStringLiteral("progress") || name == QStringLiteral("scores")) {
     progress_->show_patient(current_patient_);
+    progress_->tabs()->setCurrentIndex(name == QStringLiteral("scores") ? 1 : 0);
     show_widget(progress_);
     return true;
   }

@@ -36,8 +36,9 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   // Pages by name (SPEC section 8): patients, patient, calibration, program, progress,
-  // session, questionnaires, admin. A patient page shows the current patient (the first one when
-  // none was opened); false when the page does not exist for this user.
+  // scores (the progress page's score history), session, questionnaires, admin. A patient page
+  // shows the current patient (the first one when none was opened); false when the page does not
+  // exist for this user.
   bool show_page(const QString& name);
   QString current_page() const;
   void open_patient(std::int64_t patient_id);

@@ -85,7 +85,7 @@ int screenshot(const db::DatabaseLocation& location, const QString& file, const 
   if (!window.show_page(page))
     return fail(
         QStringLiteral("--page %1: no such page here (patients, patient, calibration, program, "
-                       "progress, session, questionnaires, admin; patient pages need "
+                       "progress, scores, session, questionnaires, admin; patient pages need "
                        "a patient, session a session)")
             .arg(page),
         2);
