@@ -96,8 +96,8 @@ int screenshot(const db::DatabaseLocation& location, const QString& file, const 
   } else if (!window.show_page(page))
     return fail(
         QStringLiteral("--page %1: no such page here (patients, patient, calibration, program, "
-                       "progress, session, questionnaires, admin, admin-database; patient pages "
-                       "need a patient, session a session)")
+                       "progress, scores, session, questionnaires, admin, admin-database; "
+                       "patient pages need a patient, session a session)")
             .arg(page),
         2);
   window.show();
