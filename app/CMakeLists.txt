@@ -46,6 +46,7 @@ target_include_directories(egoreach_cli_commands
 target_link_libraries(egoreach_cli_commands PUBLIC egoreach::core)
 target_link_libraries(egoreach_cli_commands PUBLIC egoreach::db)
 target_link_libraries(egoreach_cli_commands PUBLIC egoreach::session)
+target_link_libraries(egoreach_cli_commands PUBLIC egoreach::report)
 egoreach_target_warnings(egoreach_cli_commands)
 
 add_executable(egoreach-cli cli/main.cpp)
@@ -87,3 +88,10 @@ qt_add_translations(egoreach
   SOURCES ${EGOREACH_THERAPIST_UI_PATHS} dashboard/main.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
+# egoreach-cli's PDF progress report speaks the dashboard's languages: the same compiled
+# translations, under the same resource prefix.
+list(TRANSFORM EGOREACH_TS_FILES REPLACE "^.*/([^/]+)\\.ts$" "${CMAKE_CURRENT_BINARY_DIR}/\\1.qm"
+  OUTPUT_VARIABLE EGOREACH_QM_FILES)
+qt_add_resources(egoreach-cli cli_translations PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+  FILES ${EGOREACH_QM_FILES})
+add_dependencies(egoreach-cli egoreach_lrelease)

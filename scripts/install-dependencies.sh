@@ -10,6 +10,7 @@ packages=(
   libopenxr-dev libopenxr-loader1 libopenxr-utils openxr-layer-corevalidation
   libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth libxxf86vm-dev
   libgtest-dev libbenchmark-dev clang-format
+  poppler-utils fonts-dejavu-core
   postgresql
   qemu-user
   nodejs

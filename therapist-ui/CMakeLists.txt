@@ -2,14 +2,32 @@
 # core and db. Games run in their own process (egoreach-play), so this library never links
 # games or OpenXR. Areas are folders; the executable egoreach (app/dashboard) wires it and
 # owns the translations.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Concurrent)
+
+# egoreach::report: the clinician's progress report (report/: gathering, layout with
+# QPdfWriter, export to a file) on core, db and Qt Gui only. It lives with the dashboard
+# because it is the dashboard's document and shares its translations and display texts,
+# but as its own target without Widgets, so that egoreach-cli links it too.
+set(EGOREACH_REPORT_SOURCES
+  common/display_text.cpp
+  report/jnd_by_sign.cpp
+  report/report_model.cpp
+  report/report_chart.cpp
+  report/report_layout.cpp
+  report/report_export.cpp
+)
+add_library(egoreach_report STATIC ${EGOREACH_REPORT_SOURCES})
+add_library(egoreach::report ALIAS egoreach_report)
+target_include_directories(egoreach_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${PROJECT_BINARY_DIR}/app/generated)
+target_link_libraries(egoreach_report PUBLIC egoreach::core egoreach::db Qt6::Gui)
+egoreach_target_warnings(egoreach_report)
 
 set(EGOREACH_THERAPIST_UI_SOURCES
   common/form_errors.cpp
   common/game_process.cpp
   common/labels.cpp
   common/background_work.cpp
-  common/display_text.cpp
   calibration/calibration_page.cpp
   login/login_dialog.cpp
   login/first_run_dialog.cpp
@@ -36,8 +54,12 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   settings/dashboard_settings.cpp
 )
 set(EGOREACH_THERAPIST_UI_SOURCES ${EGOREACH_THERAPIST_UI_SOURCES} PARENT_SCOPE)
+# The translated sources: the dashboard's and the report's.
 list(TRANSFORM EGOREACH_THERAPIST_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/
   OUTPUT_VARIABLE EGOREACH_THERAPIST_UI_PATHS)
+list(TRANSFORM EGOREACH_REPORT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/
+  OUTPUT_VARIABLE EGOREACH_REPORT_PATHS)
+list(APPEND EGOREACH_THERAPIST_UI_PATHS ${EGOREACH_REPORT_PATHS})
 set(EGOREACH_THERAPIST_UI_PATHS ${EGOREACH_THERAPIST_UI_PATHS} PARENT_SCOPE)
 
 add_library(egoreach_therapist_ui STATIC ${EGOREACH_THERAPIST_UI_SOURCES})
@@ -45,6 +67,6 @@ add_library(egoreach::therapist_ui ALIAS egoreach_therapist_ui)
 set_target_properties(egoreach_therapist_ui PROPERTIES AUTOMOC ON)
 target_include_directories(egoreach_therapist_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(egoreach_therapist_ui
-  PUBLIC egoreach::core egoreach::db Qt6::Widgets Qt6::Charts
+  PUBLIC egoreach::core egoreach::db egoreach::report Qt6::Widgets Qt6::Charts
   PRIVATE Qt6::Concurrent)
 egoreach_target_warnings(egoreach_therapist_ui)

@@ -2,6 +2,305 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>ProgressReport</name>
+    <message>
+        <source>%1 dB</source>
+        <translation>%1 dB</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>unter %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>über %1</translation>
+    </message>
+    <message>
+        <source>%1 ± %2 dB</source>
+        <translation>%1 ± %2 dB</translation>
+    </message>
+    <message>
+        <source>Progress report of %1</source>
+        <translation>Verlaufsbericht von %1</translation>
+    </message>
+    <message>
+        <source>EgoReach %1 – progress report</source>
+        <translation>EgoReach %1 – Verlaufsbericht</translation>
+    </message>
+    <message>
+        <source>Generated %1</source>
+        <translation>Erstellt am %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>Identified: contains the patient&apos;s name</source>
+        <translation>Identifiziert: enthält den Namen des Patienten</translation>
+    </message>
+    <message>
+        <source>Pseudonymised</source>
+        <translation>Pseudonymisiert</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Patient %1</translation>
+    </message>
+    <message>
+        <source>Period %1 to %2</source>
+        <translation>Zeitraum %1 bis %2</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Verlaufsbericht</translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation>Patient: %1</translation>
+    </message>
+    <message>
+        <source>Name: %1</source>
+        <translation>Name: %1</translation>
+    </message>
+    <message>
+        <source>Birth year: %1</source>
+        <translation>Geburtsjahr: %1</translation>
+    </message>
+    <message>
+        <source>Affected side: %1</source>
+        <translation>Betroffene Seite: %1</translation>
+    </message>
+    <message>
+        <source>Reporting period: %1 to %2</source>
+        <translation>Berichtszeitraum: %1 bis %2</translation>
+    </message>
+    <message>
+        <source>Sessions in the period: %1</source>
+        <translation>Sitzungen im Zeitraum: %1</translation>
+    </message>
+    <message>
+        <source>Prescription and gain policy</source>
+        <translation>Verordnung und Verstärkungsregel</translation>
+    </message>
+    <message>
+        <source>No program was prescribed during the period.</source>
+        <translation>Im Zeitraum war kein Programm verordnet.</translation>
+    </message>
+    <message>
+        <source>%1 (from %2%3)</source>
+        <translation>%1 (seit %2%3)</translation>
+    </message>
+    <message>
+        <source>, active</source>
+        <translation>, aktiv</translation>
+    </message>
+    <message>
+        <source>, ended</source>
+        <translation>, beendet</translation>
+    </message>
+    <message>
+        <source>Games: %1; %2 sessions per week, %3 trials per session.</source>
+        <translation>Spiele: %1; %2 Sitzungen pro Woche, %3 Versuche pro Sitzung.</translation>
+    </message>
+    <message>
+        <source>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</source>
+        <translation>Verstärkungsregel: %1, Beginn bei %2; Grenzen %3 bis %4 (die Spiele verlassen sie nie).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1.</source>
+        <translation>Verzerrung: %1.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>No session in the period.</source>
+        <translation>Keine Sitzung im Zeitraum.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation>Spiel</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Versuche</translation>
+    </message>
+    <message>
+        <source>Success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>Movement time (s)</source>
+        <translation>Bewegungszeit (s)</translation>
+    </message>
+    <message>
+        <source>SPARC</source>
+        <translation>SPARC</translation>
+    </message>
+    <message>
+        <source>Detection threshold (JND) of each sign</source>
+        <translation>Wahrnehmungsschwelle (JND) jedes Vorzeichens</translation>
+    </message>
+    <message>
+        <source>No calibration in the period.</source>
+        <translation>Keine Kalibrierung im Zeitraum.</translation>
+    </message>
+    <message>
+        <source>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</source>
+        <translation>Verstärkung und Hemmung: die Maximum-Likelihood-Anpassung an alle Antworten dieses Vorzeichens, ± ihr Standardfehler; eine Schranke, wenn die Antworten den JND nicht eingrenzen. Gespeichert: die Schätzung, die die Verstärkungsregel verwendet.</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>Stored</source>
+        <translation>Gespeichert</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Hemmung</translation>
+    </message>
+    <message>
+        <source>Answers</source>
+        <translation>Antworten</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Gain and JND over the sessions</source>
+        <translation>Verstärkung und JND über die Sitzungen</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <source>session gain</source>
+        <translation>Verstärkung der Sitzung</translation>
+    </message>
+    <message>
+        <source>JND (stored)</source>
+        <translation>JND (gespeichert)</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>Erfolgsquote</translation>
+    </message>
+    <message>
+        <source>success (%)</source>
+        <translation>Erfolg (%)</translation>
+    </message>
+    <message>
+        <source>success rate</source>
+        <translation>Erfolgsquote</translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation>Glätte (SPARC, näher an 0 ist glatter)</translation>
+    </message>
+    <message>
+        <source>mean SPARC</source>
+        <translation>mittlerer SPARC</translation>
+    </message>
+    <message>
+        <source>Movement time</source>
+        <translation>Bewegungszeit</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>mean movement time</source>
+        <translation>mittlere Bewegungszeit</translation>
+    </message>
+    <message>
+        <source>Questionnaires and clinical scores</source>
+        <translation>Fragebögen und klinische Scores</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical score in the period.</source>
+        <translation>Kein Fragebogen und kein klinischer Score im Zeitraum.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, version %3)</source>
+        <translation>%1 (%2, Version %3)</translation>
+    </message>
+    <message>
+        <source>%1 side</source>
+        <translation>Seite %1</translation>
+    </message>
+    <message>
+        <source>range %1</source>
+        <translation>Bereich %1</translation>
+    </message>
+    <message>
+        <source>Unconfirmed: %1</source>
+        <translation>Nicht bestätigt: %1</translation>
+    </message>
+    <message>
+        <source>%1 further scales are in the CSV and FHIR exports.</source>
+        <translation>%1 weitere Skalen stehen in den CSV- und FHIR-Exporten.</translation>
+    </message>
+    <message>
+        <source>Assessment and plan</source>
+        <translation>Beurteilung und Plan</translation>
+    </message>
+    <message>
+        <source>Assessment</source>
+        <translation>Beurteilung</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Role: %1</source>
+        <translation>Rolle: %1</translation>
+    </message>
+    <message>
+        <source>Date:</source>
+        <translation>Datum:</translation>
+    </message>
+    <message>
+        <source>Signature:</source>
+        <translation>Unterschrift:</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>

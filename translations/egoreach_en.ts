@@ -2,6 +2,305 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>ProgressReport</name>
+    <message>
+        <source>%1 dB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ± %2 dB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress report of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EgoReach %1 – progress report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Generated %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identified: contains the patient&apos;s name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudonymised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Period %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Birth year: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected side: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reporting period: %1 to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions in the period: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prescription and gain policy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No program was prescribed during the period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (from %2%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, active</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, ended</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Games: %1; %2 sessions per week, %3 trials per session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distortion: %1.</source>
+        <translation type="unfinished">Distortion: %1.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation type="unfinished">Sessions</translation>
+    </message>
+    <message>
+        <source>No session in the period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation type="unfinished">Game</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished">Status</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation type="unfinished">Trials</translation>
+    </message>
+    <message>
+        <source>Success</source>
+        <translation type="unfinished">Success</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation type="unfinished">Gain</translation>
+    </message>
+    <message>
+        <source>Movement time (s)</source>
+        <translation type="unfinished">Movement time (s)</translation>
+    </message>
+    <message>
+        <source>SPARC</source>
+        <translation type="unfinished">SPARC</translation>
+    </message>
+    <message>
+        <source>Detection threshold (JND) of each sign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calibration in the period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation type="unfinished">Amplification</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation type="unfinished">Hindrance</translation>
+    </message>
+    <message>
+        <source>Answers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gain and JND over the sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JND (stored)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation type="unfinished">Success rate</translation>
+    </message>
+    <message>
+        <source>success (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>success rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean SPARC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movement time</source>
+        <translation type="unfinished">Movement time</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean movement time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Questionnaires and clinical scores</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical score in the period.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2, version %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>range %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unconfirmed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 further scales are in the CSV and FHIR exports.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assessment and plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Role: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Date:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signature:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>

@@ -2,6 +2,305 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>ProgressReport</name>
+    <message>
+        <source>%1 dB</source>
+        <translation>%1 dB</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>inférieur à %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>supérieur à %1</translation>
+    </message>
+    <message>
+        <source>%1 ± %2 dB</source>
+        <translation>%1 ± %2 dB</translation>
+    </message>
+    <message>
+        <source>Progress report of %1</source>
+        <translation>Rapport d’évolution de %1</translation>
+    </message>
+    <message>
+        <source>EgoReach %1 – progress report</source>
+        <translation>EgoReach %1 – rapport d’évolution</translation>
+    </message>
+    <message>
+        <source>Generated %1</source>
+        <translation>Généré le %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Page %1 sur %2</translation>
+    </message>
+    <message>
+        <source>Identified: contains the patient&apos;s name</source>
+        <translation>Identifié : contient le nom du patient</translation>
+    </message>
+    <message>
+        <source>Pseudonymised</source>
+        <translation>Pseudonymisé</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Patient %1</translation>
+    </message>
+    <message>
+        <source>Period %1 to %2</source>
+        <translation>Période du %1 au %2</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Rapport d’évolution</translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation>Patient : %1</translation>
+    </message>
+    <message>
+        <source>Name: %1</source>
+        <translation>Nom : %1</translation>
+    </message>
+    <message>
+        <source>Birth year: %1</source>
+        <translation>Année de naissance : %1</translation>
+    </message>
+    <message>
+        <source>Affected side: %1</source>
+        <translation>Côté atteint : %1</translation>
+    </message>
+    <message>
+        <source>Reporting period: %1 to %2</source>
+        <translation>Période couverte : du %1 au %2</translation>
+    </message>
+    <message>
+        <source>Sessions in the period: %1</source>
+        <translation>Séances de la période : %1</translation>
+    </message>
+    <message>
+        <source>Prescription and gain policy</source>
+        <translation>Prescription et politique de gain</translation>
+    </message>
+    <message>
+        <source>No program was prescribed during the period.</source>
+        <translation>Aucun programme n’a été prescrit pendant la période.</translation>
+    </message>
+    <message>
+        <source>%1 (from %2%3)</source>
+        <translation>%1 (depuis le %2%3)</translation>
+    </message>
+    <message>
+        <source>, active</source>
+        <translation>, actif</translation>
+    </message>
+    <message>
+        <source>, ended</source>
+        <translation>, terminé</translation>
+    </message>
+    <message>
+        <source>Games: %1; %2 sessions per week, %3 trials per session.</source>
+        <translation>Jeux : %1 ; %2 séances par semaine, %3 essais par séance.</translation>
+    </message>
+    <message>
+        <source>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</source>
+        <translation>Politique de gain : %1, départ à %2 ; limites de %3 à %4 (les jeux ne les quittent jamais).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1.</source>
+        <translation>Distorsion : %1.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Séances</translation>
+    </message>
+    <message>
+        <source>No session in the period.</source>
+        <translation>Aucune séance dans la période.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>n°</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation>Jeu</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Essais</translation>
+    </message>
+    <message>
+        <source>Success</source>
+        <translation>Réussite</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Gain</translation>
+    </message>
+    <message>
+        <source>Movement time (s)</source>
+        <translation>Durée du mouvement (s)</translation>
+    </message>
+    <message>
+        <source>SPARC</source>
+        <translation>SPARC</translation>
+    </message>
+    <message>
+        <source>Detection threshold (JND) of each sign</source>
+        <translation>Seuil de détection (JND) de chaque signe</translation>
+    </message>
+    <message>
+        <source>No calibration in the period.</source>
+        <translation>Aucune calibration dans la période.</translation>
+    </message>
+    <message>
+        <source>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</source>
+        <translation>Amplification et freinage : l’ajustement du maximum de vraisemblance sur toutes les réponses de ce signe, ± son erreur type ; une borne quand les réponses ne situent pas le JND. Enregistré : l’estimation qu’utilise la politique de gain.</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Méthode</translation>
+    </message>
+    <message>
+        <source>Stored</source>
+        <translation>Enregistré</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Amplification</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Freinage</translation>
+    </message>
+    <message>
+        <source>Answers</source>
+        <translation>Réponses</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Graphiques</translation>
+    </message>
+    <message>
+        <source>Gain and JND over the sessions</source>
+        <translation>Gain et JND au fil des séances</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <source>session gain</source>
+        <translation>gain de la séance</translation>
+    </message>
+    <message>
+        <source>JND (stored)</source>
+        <translation>JND (enregistré)</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>Taux de réussite</translation>
+    </message>
+    <message>
+        <source>success (%)</source>
+        <translation>réussite (%)</translation>
+    </message>
+    <message>
+        <source>success rate</source>
+        <translation>taux de réussite</translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation>Fluidité (SPARC, plus proche de 0 = plus fluide)</translation>
+    </message>
+    <message>
+        <source>mean SPARC</source>
+        <translation>SPARC moyen</translation>
+    </message>
+    <message>
+        <source>Movement time</source>
+        <translation>Durée du mouvement</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>durée (s)</translation>
+    </message>
+    <message>
+        <source>mean movement time</source>
+        <translation>durée moyenne du mouvement</translation>
+    </message>
+    <message>
+        <source>Questionnaires and clinical scores</source>
+        <translation>Questionnaires et scores cliniques</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical score in the period.</source>
+        <translation>Aucun questionnaire ni score clinique dans la période.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, version %3)</source>
+        <translation>%1 (%2, version %3)</translation>
+    </message>
+    <message>
+        <source>%1 side</source>
+        <translation>côté %1</translation>
+    </message>
+    <message>
+        <source>range %1</source>
+        <translation>étendue %1</translation>
+    </message>
+    <message>
+        <source>Unconfirmed: %1</source>
+        <translation>Non confirmé : %1</translation>
+    </message>
+    <message>
+        <source>%1 further scales are in the CSV and FHIR exports.</source>
+        <translation>%1 autres échelles figurent dans les exports CSV et FHIR.</translation>
+    </message>
+    <message>
+        <source>Assessment and plan</source>
+        <translation>Bilan et plan</translation>
+    </message>
+    <message>
+        <source>Assessment</source>
+        <translation>Bilan</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Role: %1</source>
+        <translation>Rôle : %1</translation>
+    </message>
+    <message>
+        <source>Date:</source>
+        <translation>Date :</translation>
+    </message>
+    <message>
+        <source>Signature:</source>
+        <translation>Signature :</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>

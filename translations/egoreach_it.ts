@@ -2,6 +2,305 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>ProgressReport</name>
+    <message>
+        <source>%1 dB</source>
+        <translation>%1 dB</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>sotto %1</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>sopra %1</translation>
+    </message>
+    <message>
+        <source>%1 ± %2 dB</source>
+        <translation>%1 ± %2 dB</translation>
+    </message>
+    <message>
+        <source>Progress report of %1</source>
+        <translation>Rapporto di andamento di %1</translation>
+    </message>
+    <message>
+        <source>EgoReach %1 – progress report</source>
+        <translation>EgoReach %1 – rapporto di andamento</translation>
+    </message>
+    <message>
+        <source>Generated %1</source>
+        <translation>Generato il %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Pagina %1 di %2</translation>
+    </message>
+    <message>
+        <source>Identified: contains the patient&apos;s name</source>
+        <translation>Identificato: contiene il nome del paziente</translation>
+    </message>
+    <message>
+        <source>Pseudonymised</source>
+        <translation>Pseudonimizzato</translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Paziente %1</translation>
+    </message>
+    <message>
+        <source>Period %1 to %2</source>
+        <translation>Periodo dal %1 al %2</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Rapporto di andamento</translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation>Paziente: %1</translation>
+    </message>
+    <message>
+        <source>Name: %1</source>
+        <translation>Nome: %1</translation>
+    </message>
+    <message>
+        <source>Birth year: %1</source>
+        <translation>Anno di nascita: %1</translation>
+    </message>
+    <message>
+        <source>Affected side: %1</source>
+        <translation>Lato colpito: %1</translation>
+    </message>
+    <message>
+        <source>Reporting period: %1 to %2</source>
+        <translation>Periodo del rapporto: dal %1 al %2</translation>
+    </message>
+    <message>
+        <source>Sessions in the period: %1</source>
+        <translation>Sedute nel periodo: %1</translation>
+    </message>
+    <message>
+        <source>Prescription and gain policy</source>
+        <translation>Prescrizione e politica di guadagno</translation>
+    </message>
+    <message>
+        <source>No program was prescribed during the period.</source>
+        <translation>Nessun programma è stato prescritto nel periodo.</translation>
+    </message>
+    <message>
+        <source>%1 (from %2%3)</source>
+        <translation>%1 (dal %2%3)</translation>
+    </message>
+    <message>
+        <source>, active</source>
+        <translation>, attivo</translation>
+    </message>
+    <message>
+        <source>, ended</source>
+        <translation>, concluso</translation>
+    </message>
+    <message>
+        <source>Games: %1; %2 sessions per week, %3 trials per session.</source>
+        <translation>Giochi: %1; %2 sedute a settimana, %3 prove per seduta.</translation>
+    </message>
+    <message>
+        <source>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</source>
+        <translation>Politica di guadagno: %1, partenza da %2; limiti da %3 a %4 (i giochi non li lasciano mai).</translation>
+    </message>
+    <message>
+        <source>Distortion: %1.</source>
+        <translation>Distorsione: %1.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sedute</translation>
+    </message>
+    <message>
+        <source>No session in the period.</source>
+        <translation>Nessuna seduta nel periodo.</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>n.</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation>Gioco</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stato</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Prove</translation>
+    </message>
+    <message>
+        <source>Success</source>
+        <translation>Successo</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Guadagno</translation>
+    </message>
+    <message>
+        <source>Movement time (s)</source>
+        <translation>Tempo di movimento (s)</translation>
+    </message>
+    <message>
+        <source>SPARC</source>
+        <translation>SPARC</translation>
+    </message>
+    <message>
+        <source>Detection threshold (JND) of each sign</source>
+        <translation>Soglia di rilevamento (JND) di ciascun segno</translation>
+    </message>
+    <message>
+        <source>No calibration in the period.</source>
+        <translation>Nessuna calibrazione nel periodo.</translation>
+    </message>
+    <message>
+        <source>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</source>
+        <translation>Amplificazione e ostacolo: la stima di massima verosimiglianza su tutte le risposte di quel segno, ± il suo errore standard; un limite quando le risposte non collocano la JND. Memorizzata: la stima che usa la politica di guadagno.</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metodo</translation>
+    </message>
+    <message>
+        <source>Stored</source>
+        <translation>Memorizzata</translation>
+    </message>
+    <message>
+        <source>Amplification</source>
+        <translation>Amplificazione</translation>
+    </message>
+    <message>
+        <source>Hindrance</source>
+        <translation>Ostacolo</translation>
+    </message>
+    <message>
+        <source>Answers</source>
+        <translation>Risposte</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Grafici</translation>
+    </message>
+    <message>
+        <source>Gain and JND over the sessions</source>
+        <translation>Guadagno e JND nel corso delle sedute</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+    <message>
+        <source>session gain</source>
+        <translation>guadagno della seduta</translation>
+    </message>
+    <message>
+        <source>JND (stored)</source>
+        <translation>JND (memorizzata)</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>Tasso di successo</translation>
+    </message>
+    <message>
+        <source>success (%)</source>
+        <translation>successo (%)</translation>
+    </message>
+    <message>
+        <source>success rate</source>
+        <translation>tasso di successo</translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation>Fluidità (SPARC, più vicino a 0 è più fluido)</translation>
+    </message>
+    <message>
+        <source>mean SPARC</source>
+        <translation>SPARC medio</translation>
+    </message>
+    <message>
+        <source>Movement time</source>
+        <translation>Tempo di movimento</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tempo (s)</translation>
+    </message>
+    <message>
+        <source>mean movement time</source>
+        <translation>tempo medio di movimento</translation>
+    </message>
+    <message>
+        <source>Questionnaires and clinical scores</source>
+        <translation>Questionari e punteggi clinici</translation>
+    </message>
+    <message>
+        <source>No questionnaire or clinical score in the period.</source>
+        <translation>Nessun questionario o punteggio clinico nel periodo.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, version %3)</source>
+        <translation>%1 (%2, versione %3)</translation>
+    </message>
+    <message>
+        <source>%1 side</source>
+        <translation>lato %1</translation>
+    </message>
+    <message>
+        <source>range %1</source>
+        <translation>intervallo %1</translation>
+    </message>
+    <message>
+        <source>Unconfirmed: %1</source>
+        <translation>Non confermato: %1</translation>
+    </message>
+    <message>
+        <source>%1 further scales are in the CSV and FHIR exports.</source>
+        <translation>Altre %1 scale sono negli export CSV e FHIR.</translation>
+    </message>
+    <message>
+        <source>Assessment and plan</source>
+        <translation>Valutazione e piano</translation>
+    </message>
+    <message>
+        <source>Assessment</source>
+        <translation>Valutazione</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Piano</translation>
+    </message>
+    <message>
+        <source>Role: %1</source>
+        <translation>Ruolo: %1</translation>
+    </message>
+    <message>
+        <source>Date:</source>
+        <translation>Data:</translation>
+    </message>
+    <message>
+        <source>Signature:</source>
+        <translation>Firma:</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui</name>
     <message>
         <source>%1 dB (×%2)</source>

@@ -19,6 +19,9 @@ target_compile_definitions(test_cli_db_safety PRIVATE
 egoreach_add_test(test_cli_db_fuzz SOURCES test_cli_db_fuzz.cpp
   LIBRARIES egoreach::db egoreach::session egoreach_db_test_support LABEL app)
 add_dependencies(test_cli_db_fuzz egoreach-cli)
+# The PDF progress report, read back with poppler-utils' pdftotext and pdfinfo.
+egoreach_add_test(test_cli_report SOURCES test_cli_report.cpp LIBRARIES egoreach::db LABEL app)
+add_dependencies(test_cli_report egoreach-cli)
 egoreach_add_test(test_cli_metrics SOURCES test_cli_metrics.cpp LABEL app)
 add_dependencies(test_cli_metrics egoreach-cli)
 egoreach_add_test(test_cli_simulate_session SOURCES test_cli_simulate_session.cpp

@@ -178,12 +178,12 @@ void TestCliDb::export_csv_and_fhir() {
 }
 
 void TestCliDb::export_errors_write_nothing() {
-  const QString out = path("report.pdf");
+  const QString out = path("report.xls");
   Run r = cli({QStringLiteral("export"), QStringLiteral("--db"), demo_db_,
                QStringLiteral("--patient"), QStringLiteral("1"), QStringLiteral("--format"),
-               QStringLiteral("pdf"), QStringLiteral("--out"), out});
-  QVERIFY(r.code != 0);
-  QVERIFY2(r.err.contains(QStringLiteral("pdf")) && r.err.contains(QStringLiteral("csv")),
+               QStringLiteral("xls"), QStringLiteral("--out"), out});
+  QCOMPARE(r.code, 2);
+  QVERIFY2(r.err.contains(QStringLiteral("unknown --format 'xls' (expected csv, fhir or pdf)")),
            qPrintable(r.err));
   QVERIFY(!QFile::exists(out));
   r = cli({QStringLiteral("export"), QStringLiteral("--db"), demo_db_, QStringLiteral("--patient"),

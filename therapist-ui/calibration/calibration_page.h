@@ -11,8 +11,7 @@
 #include <QWidget>
 
 #include "common/dashboard_context.h"
-#include "egoreach/core/calibration/psychometric_fit.h"
-#include "egoreach/db/staircase_runs.h"
+#include "report/jnd_by_sign.h"
 
 class QChartView;
 class QComboBox;
@@ -23,15 +22,6 @@ class QPushButton;
 namespace egoreach::ui {
 
 class SessionMonitor;
-
-// One sign's answers of a staircase run (levels as |gamma| in dB) and their fit.
-struct SignFit {
-  std::vector<calibration::LevelAnswer> answers;
-  std::optional<calibration::PsychometricFit> fit;
-};
-// The run's answers split by the sign of the gain presented: amplification (> 0 dB) and
-// hindrance (< 0 dB); 0 dB trials count for both, as both staircases present them.
-std::pair<SignFit, SignFit> fit_by_sign(const db::StaircaseRunData& run);
 
 class CalibrationPage : public QWidget {
   Q_OBJECT
