@@ -52,6 +52,7 @@ set(EGOREACH_THERAPIST_UI_SOURCES
   questionnaires/questionnaires_page.cpp
   main_window.cpp
   settings/dashboard_settings.cpp
+  report/export_dialog.cpp
 )
 set(EGOREACH_THERAPIST_UI_SOURCES ${EGOREACH_THERAPIST_UI_SOURCES} PARENT_SCOPE)
 # The translated sources: the dashboard's and the report's.

@@ -877,6 +877,109 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::ExportDialog</name>
+    <message>
+        <source>Export %1</source>
+        <translation>%1 exportieren</translation>
+    </message>
+    <message>
+        <source>Progress report (PDF)</source>
+        <translation>Verlaufsbericht (PDF)</translation>
+    </message>
+    <message>
+        <source>Tables (CSV, a new folder)</source>
+        <translation>Tabellen (CSV, ein neuer Ordner)</translation>
+    </message>
+    <message>
+        <source>FHIR R4 bundle (JSON)</source>
+        <translation>FHIR-R4-Bundle (JSON)</translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation>&amp;Format:</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;Bis:</translation>
+    </message>
+    <message>
+        <source>Identity:</source>
+        <translation>Identität:</translation>
+    </message>
+    <message>
+        <source>Empty: a box to write in on the printed report</source>
+        <translation>Leer: ein Feld zum Ausfüllen auf dem gedruckten Bericht</translation>
+    </message>
+    <message>
+        <source>&amp;Assessment:</source>
+        <translation>Beurteil&amp;ung:</translation>
+    </message>
+    <message>
+        <source>&amp;Plan:</source>
+        <translation>&amp;Plan:</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save to:</source>
+        <translation>&amp;Speichern unter:</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Speichern unter</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exportieren nach</translation>
+    </message>
+    <message>
+        <source>Only staff can export patient data.</source>
+        <translation>Nur das Personal kann Patientendaten exportieren.</translation>
+    </message>
+    <message>
+        <source>The period starts after it ends.</source>
+        <translation>Der Zeitraum beginnt nach seinem Ende.</translation>
+    </message>
+    <message>
+        <source>Choose where to save the export.</source>
+        <translation>Wählen Sie, wo der Export gespeichert wird.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>%1 wird exportiert…</translation>
+    </message>
+    <message>
+        <source>The export failed, nothing was written to %1: %2</source>
+        <translation>Der Export ist fehlgeschlagen, nach %1 wurde nichts geschrieben: %2</translation>
+    </message>
+    <message>
+        <source>Exported the progress report of %1 to %2 (%3 pages).</source>
+        <translation>Verlaufsbericht von %1 nach %2 exportiert (%3 Seiten).</translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2.</source>
+        <translation>%1 nach %2 exportiert.</translation>
+    </message>
+    <message>
+        <source>Fro&amp;m:</source>
+        <translation>&amp;Von:</translation>
+    </message>
+    <message>
+        <source>Include the patient&apos;s &amp;name (identified export)</source>
+        <translation>Den &amp;Namen des Patienten einschließen (identifizierter Export)</translation>
+    </message>
+    <message>
+        <source>S&amp;igned by:</source>
+        <translation>Unter&amp;zeichnet von:</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
@@ -1594,6 +1697,10 @@ Kalibriert am %2</translation>
     <message>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Verzerrung: %1, Stärke %2, Wirkungsbereich %3 m</translation>
+    </message>
+    <message>
+        <source>E&amp;xport…</source>
+        <translation>E&amp;xportieren…</translation>
     </message>
 </context>
 <context>

@@ -877,6 +877,109 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::ExportDialog</name>
+    <message>
+        <source>Export %1</source>
+        <translation>Exporter %1</translation>
+    </message>
+    <message>
+        <source>Progress report (PDF)</source>
+        <translation>Rapport d’évolution (PDF)</translation>
+    </message>
+    <message>
+        <source>Tables (CSV, a new folder)</source>
+        <translation>Tableaux (CSV, un nouveau dossier)</translation>
+    </message>
+    <message>
+        <source>FHIR R4 bundle (JSON)</source>
+        <translation>Bundle FHIR R4 (JSON)</translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation>&amp;Format :</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;Au :</translation>
+    </message>
+    <message>
+        <source>Identity:</source>
+        <translation>Identité :</translation>
+    </message>
+    <message>
+        <source>Empty: a box to write in on the printed report</source>
+        <translation>Vide : un cadre à remplir sur le rapport imprimé</translation>
+    </message>
+    <message>
+        <source>&amp;Assessment:</source>
+        <translation>&amp;Bilan :</translation>
+    </message>
+    <message>
+        <source>&amp;Plan:</source>
+        <translation>&amp;Plan :</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>Pa&amp;rcourir…</translation>
+    </message>
+    <message>
+        <source>&amp;Save to:</source>
+        <translation>&amp;Enregistrer dans :</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Enregistrer dans</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>E&amp;xporter</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exporter vers</translation>
+    </message>
+    <message>
+        <source>Only staff can export patient data.</source>
+        <translation>Seul le personnel peut exporter les données des patients.</translation>
+    </message>
+    <message>
+        <source>The period starts after it ends.</source>
+        <translation>La période commence après sa fin.</translation>
+    </message>
+    <message>
+        <source>Choose where to save the export.</source>
+        <translation>Choisissez où enregistrer l’export.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Export de %1…</translation>
+    </message>
+    <message>
+        <source>The export failed, nothing was written to %1: %2</source>
+        <translation>L’export a échoué, rien n’a été écrit dans %1 : %2</translation>
+    </message>
+    <message>
+        <source>Exported the progress report of %1 to %2 (%3 pages).</source>
+        <translation>Rapport d’évolution de %1 exporté vers %2 (%3 pages).</translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2.</source>
+        <translation>%1 exporté vers %2.</translation>
+    </message>
+    <message>
+        <source>Fro&amp;m:</source>
+        <translation>D&amp;u :</translation>
+    </message>
+    <message>
+        <source>Include the patient&apos;s &amp;name (identified export)</source>
+        <translation>Inclure le &amp;nom du patient (export identifié)</translation>
+    </message>
+    <message>
+        <source>S&amp;igned by:</source>
+        <translation>S&amp;igné par :</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
@@ -1594,6 +1697,10 @@ Calibré le %2</translation>
     <message>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Distorsion : %1, force %2, portée d’action %3 m</translation>
+    </message>
+    <message>
+        <source>E&amp;xport…</source>
+        <translation>E&amp;xporter…</translation>
     </message>
 </context>
 <context>

@@ -877,6 +877,109 @@
     </message>
 </context>
 <context>
+    <name>egoreach::ui::ExportDialog</name>
+    <message>
+        <source>Export %1</source>
+        <translation>Esporta %1</translation>
+    </message>
+    <message>
+        <source>Progress report (PDF)</source>
+        <translation>Rapporto di andamento (PDF)</translation>
+    </message>
+    <message>
+        <source>Tables (CSV, a new folder)</source>
+        <translation>Tabelle (CSV, una nuova cartella)</translation>
+    </message>
+    <message>
+        <source>FHIR R4 bundle (JSON)</source>
+        <translation>Bundle FHIR R4 (JSON)</translation>
+    </message>
+    <message>
+        <source>&amp;Format:</source>
+        <translation>&amp;Formato:</translation>
+    </message>
+    <message>
+        <source>&amp;To:</source>
+        <translation>&amp;Al:</translation>
+    </message>
+    <message>
+        <source>Identity:</source>
+        <translation>Identità:</translation>
+    </message>
+    <message>
+        <source>Empty: a box to write in on the printed report</source>
+        <translation>Vuoto: un riquadro da compilare sul rapporto stampato</translation>
+    </message>
+    <message>
+        <source>&amp;Assessment:</source>
+        <translation>&amp;Valutazione:</translation>
+    </message>
+    <message>
+        <source>&amp;Plan:</source>
+        <translation>&amp;Piano:</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>Sfog&amp;lia…</translation>
+    </message>
+    <message>
+        <source>&amp;Save to:</source>
+        <translation>&amp;Salva in:</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Salva in</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Esporta</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Esporta in</translation>
+    </message>
+    <message>
+        <source>Only staff can export patient data.</source>
+        <translation>Solo il personale può esportare i dati dei pazienti.</translation>
+    </message>
+    <message>
+        <source>The period starts after it ends.</source>
+        <translation>Il periodo inizia dopo la sua fine.</translation>
+    </message>
+    <message>
+        <source>Choose where to save the export.</source>
+        <translation>Scegli dove salvare l’export.</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>Esportazione di %1…</translation>
+    </message>
+    <message>
+        <source>The export failed, nothing was written to %1: %2</source>
+        <translation>L’export non è riuscito, nulla è stato scritto in %1: %2</translation>
+    </message>
+    <message>
+        <source>Exported the progress report of %1 to %2 (%3 pages).</source>
+        <translation>Rapporto di andamento di %1 esportato in %2 (%3 pagine).</translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2.</source>
+        <translation>%1 esportato in %2.</translation>
+    </message>
+    <message>
+        <source>Fro&amp;m:</source>
+        <translation>&amp;Dal:</translation>
+    </message>
+    <message>
+        <source>Include the patient&apos;s &amp;name (identified export)</source>
+        <translation>Includi il &amp;nome del paziente (export identificato)</translation>
+    </message>
+    <message>
+        <source>S&amp;igned by:</source>
+        <translation>F&amp;irmato da:</translation>
+    </message>
+</context>
+<context>
     <name>egoreach::ui::FirstRunDialog</name>
     <message>
         <source>Welcome to EgoReach</source>
@@ -1594,6 +1697,10 @@ Calibrato il %2</translation>
     <message>
         <source>Distortion: %1, strength %2, action range %3 m</source>
         <translation>Distorsione: %1, forza %2, raggio d’azione %3 m</translation>
+    </message>
+    <message>
+        <source>E&amp;xport…</source>
+        <translation>&amp;Esporta…</translation>
     </message>
 </context>
 <context>

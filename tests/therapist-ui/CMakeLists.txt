@@ -8,10 +8,12 @@ target_compile_definitions(egoreach_ui_test_support PRIVATE
 egoreach_target_warnings(egoreach_ui_test_support)
 
 foreach(unit login patients calibration programs progress kiosk admin accessibility translations
-        workflow sessions)
+        workflow sessions export)
   egoreach_add_test(test_ui_${unit} SOURCES test_ui_${unit}.cpp
     LIBRARIES egoreach_ui_test_support XVFB LABEL ui)
 endforeach()
+target_compile_definitions(test_ui_export PRIVATE
+  EGOREACH_FHIR_VALIDATOR_DIR="${PROJECT_SOURCE_DIR}/tests/db/fhir-validator")
 target_compile_definitions(test_ui_translations PRIVATE
   EGOREACH_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 foreach(t test_ui_workflow test_ui_calibration test_ui_kiosk test_ui_accessibility

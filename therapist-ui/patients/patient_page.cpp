@@ -22,6 +22,7 @@
 #include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "report/export_dialog.h"
 #include "sessions/session_monitor.h"
 
 namespace egoreach::ui {
@@ -102,6 +103,11 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   head->addWidget(calibration);
   head->addWidget(program);
   head->addWidget(progress);
+  // Exports are staff only (the data layer refuses the kiosk too).
+  auto* export_button = new QPushButton(tr("E&xport…"));
+  export_button->setObjectName(QStringLiteral("open_export"));
+  export_button->setVisible(context_.principal.is_staff());
+  head->addWidget(export_button);
   archive_ = new QPushButton;
   archive_->setObjectName(QStringLiteral("archive_patient"));
   head->addWidget(archive_);
@@ -179,6 +185,10 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
           [this] { emit calibration_requested(patient_id_); });
   connect(program, &QPushButton::clicked, this, [this] { emit program_requested(patient_id_); });
   connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
+  connect(export_button, &QPushButton::clicked, this, [this] {
+    ExportDialog dialog(context_, patient_id_, this);
+    dialog.exec();
+  });
   connect(archive_, &QPushButton::clicked, this, [this] { toggle_archived(); });
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());

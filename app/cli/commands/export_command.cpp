@@ -13,7 +13,6 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 
 #include <QGuiApplication>
 #include <QLocale>
@@ -22,9 +21,6 @@
 #include "cli/argument_list.h"
 #include "cli/commands/commands.h"
 #include "cli/commands/database_option.h"
-#include "egoreach/core/io/atomic_file.h"
-#include "egoreach/db/csv_export.h"
-#include "egoreach/db/fhir_export.h"
 #include "egoreach/db/patients.h"
 #include "report/report_export.h"
 
@@ -138,8 +134,8 @@ int export_pdf(const std::string& cmd, const ArgumentList& args, const db::Datab
                    10 * tenth);
     }
   };
-  auto pages =
-      report::export_report_pdf(database, db::Principal::local_operator(), request, out, progress);
+  auto pages = report::export_patient(database, db::Principal::local_operator(),
+                                      report::ExportFormat::kPdf, request, out, progress);
   if (!pages)
     return report_error(cmd, pages.error());
   std::printf("exported patient %lld as pdf to %s (%d pages, %s to %s)%s\n",
@@ -188,29 +184,15 @@ int run_export_command(const std::vector<std::string>& raw) {
     return report_error(cmd, patient.error());
   if (format == "pdf")
     return export_pdf(cmd, args.value(), database.value(), patient.value(), out);
-  const bool identified = args.value().has("identified");
-  const db::Principal who = db::Principal::local_operator();
-  if (format == "csv") {
-    auto csv = db::export_patient_csv(database.value(), who, patient.value(), identified);
-    if (!csv)
-      return report_error(cmd, csv.error());
-    if (Status s = database.value().check_unchanged(); !s)
-      return report_error(cmd, s.error());
-    Status s = write_new_folder_atomically(out, {{"sessions.csv", csv.value().sessions},
-                                                 {"trials.csv", csv.value().trials},
-                                                 {"scores.csv", csv.value().scores}});
-    if (!s)
-      return report_error(cmd, s.error());
-  } else {
-    auto bundle = db::export_patient_fhir(database.value(), who, patient.value(), identified);
-    if (!bundle)
-      return report_error(cmd, bundle.error());
-    if (Status s = database.value().check_unchanged(); !s)
-      return report_error(cmd, s.error());
-    if (Status s = replace_file_atomically(out, bundle.value()); !s) {
-      return report_error(cmd, s.error());
-    }
-  }
+  report::ReportRequest request;
+  request.patient_id = patient.value();
+  request.identified = args.value().has("identified");
+  auto done = report::export_patient(
+      database.value(), db::Principal::local_operator(),
+      format == "csv" ? report::ExportFormat::kCsv : report::ExportFormat::kFhir, request, out);
+  if (!done)
+    return report_error(cmd, done.error());
+  const bool identified = request.identified;
   std::printf("exported patient %lld as %s to %s%s\n", static_cast<long long>(patient.value()),
               format.c_str(), out.c_str(), identified ? " (identified)" : " (pseudonymised)");
   return 0;
