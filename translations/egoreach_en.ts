@@ -5,299 +5,299 @@
     <name>ProgressReport</name>
     <message>
         <source>%1 dB</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 dB</translation>
     </message>
     <message>
         <source>below %1</source>
-        <translation type="unfinished"></translation>
+        <translation>below %1</translation>
     </message>
     <message>
         <source>above %1</source>
-        <translation type="unfinished"></translation>
+        <translation>above %1</translation>
     </message>
     <message>
         <source>%1 ± %2 dB</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ± %2 dB</translation>
     </message>
     <message>
         <source>Progress report of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Progress report of %1</translation>
     </message>
     <message>
         <source>EgoReach %1 – progress report</source>
-        <translation type="unfinished"></translation>
+        <translation>EgoReach %1 – progress report</translation>
     </message>
     <message>
         <source>Generated %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Generated %1</translation>
     </message>
     <message>
         <source>Page %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Page %1 of %2</translation>
     </message>
     <message>
         <source>Identified: contains the patient&apos;s name</source>
-        <translation type="unfinished"></translation>
+        <translation>Identified: contains the patient&apos;s name</translation>
     </message>
     <message>
         <source>Pseudonymised</source>
-        <translation type="unfinished"></translation>
+        <translation>Pseudonymised</translation>
     </message>
     <message>
         <source>Patient %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient %1</translation>
     </message>
     <message>
         <source>Period %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Period %1 to %2</translation>
     </message>
     <message>
         <source>Progress report</source>
-        <translation type="unfinished"></translation>
+        <translation>Progress report</translation>
     </message>
     <message>
         <source>Patient: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient: %1</translation>
     </message>
     <message>
         <source>Name: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Name: %1</translation>
     </message>
     <message>
         <source>Birth year: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Birth year: %1</translation>
     </message>
     <message>
         <source>Affected side: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Affected side: %1</translation>
     </message>
     <message>
         <source>Reporting period: %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Reporting period: %1 to %2</translation>
     </message>
     <message>
         <source>Sessions in the period: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessions in the period: %1</translation>
     </message>
     <message>
         <source>Prescription and gain policy</source>
-        <translation type="unfinished"></translation>
+        <translation>Prescription and gain policy</translation>
     </message>
     <message>
         <source>No program was prescribed during the period.</source>
-        <translation type="unfinished"></translation>
+        <translation>No program was prescribed during the period.</translation>
     </message>
     <message>
         <source>%1 (from %2%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (from %2%3)</translation>
     </message>
     <message>
         <source>, active</source>
-        <translation type="unfinished"></translation>
+        <translation>, active</translation>
     </message>
     <message>
         <source>, ended</source>
-        <translation type="unfinished"></translation>
+        <translation>, ended</translation>
     </message>
     <message>
         <source>Games: %1; %2 sessions per week, %3 trials per session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Games: %1; %2 sessions per week, %3 trials per session.</translation>
     </message>
     <message>
         <source>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain policy: %1, starting at %2; limits %3 to %4 (the games never leave them).</translation>
     </message>
     <message>
         <source>Distortion: %1.</source>
-        <translation type="unfinished">Distortion: %1.</translation>
+        <translation>Distortion: %1.</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation type="unfinished">Sessions</translation>
+        <translation>Sessions</translation>
     </message>
     <message>
         <source>No session in the period.</source>
-        <translation type="unfinished"></translation>
+        <translation>No session in the period.</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Date</source>
-        <translation type="unfinished"></translation>
+        <translation>Date</translation>
     </message>
     <message>
         <source>Game</source>
-        <translation type="unfinished">Game</translation>
+        <translation>Game</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished">Status</translation>
+        <translation>Status</translation>
     </message>
     <message>
         <source>Trials</source>
-        <translation type="unfinished">Trials</translation>
+        <translation>Trials</translation>
     </message>
     <message>
         <source>Success</source>
-        <translation type="unfinished">Success</translation>
+        <translation>Success</translation>
     </message>
     <message>
         <source>Gain</source>
-        <translation type="unfinished">Gain</translation>
+        <translation>Gain</translation>
     </message>
     <message>
         <source>Movement time (s)</source>
-        <translation type="unfinished">Movement time (s)</translation>
+        <translation>Movement time (s)</translation>
     </message>
     <message>
         <source>SPARC</source>
-        <translation type="unfinished">SPARC</translation>
+        <translation>SPARC</translation>
     </message>
     <message>
         <source>Detection threshold (JND) of each sign</source>
-        <translation type="unfinished"></translation>
+        <translation>Detection threshold (JND) of each sign</translation>
     </message>
     <message>
         <source>No calibration in the period.</source>
-        <translation type="unfinished"></translation>
+        <translation>No calibration in the period.</translation>
     </message>
     <message>
         <source>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplification and hindrance: the maximum-likelihood fit on every answer of that sign, ± its standard error; a bound when the answers do not locate the JND. Stored: the estimate the gain policy uses.</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished"></translation>
+        <translation>Method</translation>
     </message>
     <message>
         <source>Stored</source>
-        <translation type="unfinished"></translation>
+        <translation>Stored</translation>
     </message>
     <message>
         <source>Amplification</source>
-        <translation type="unfinished">Amplification</translation>
+        <translation>Amplification</translation>
     </message>
     <message>
         <source>Hindrance</source>
-        <translation type="unfinished">Hindrance</translation>
+        <translation>Hindrance</translation>
     </message>
     <message>
         <source>Answers</source>
-        <translation type="unfinished"></translation>
+        <translation>Answers</translation>
     </message>
     <message>
         <source>Charts</source>
-        <translation type="unfinished"></translation>
+        <translation>Charts</translation>
     </message>
     <message>
         <source>Gain and JND over the sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Gain and JND over the sessions</translation>
     </message>
     <message>
         <source>dB</source>
-        <translation type="unfinished"></translation>
+        <translation>dB</translation>
     </message>
     <message>
         <source>session gain</source>
-        <translation type="unfinished"></translation>
+        <translation>session gain</translation>
     </message>
     <message>
         <source>JND (stored)</source>
-        <translation type="unfinished"></translation>
+        <translation>JND (stored)</translation>
     </message>
     <message>
         <source>Success rate</source>
-        <translation type="unfinished">Success rate</translation>
+        <translation>Success rate</translation>
     </message>
     <message>
         <source>success (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>success (%)</translation>
     </message>
     <message>
         <source>success rate</source>
-        <translation type="unfinished"></translation>
+        <translation>success rate</translation>
     </message>
     <message>
         <source>Smoothness (SPARC, closer to 0 is smoother)</source>
-        <translation type="unfinished"></translation>
+        <translation>Smoothness (SPARC, closer to 0 is smoother)</translation>
     </message>
     <message>
         <source>mean SPARC</source>
-        <translation type="unfinished"></translation>
+        <translation>mean SPARC</translation>
     </message>
     <message>
         <source>Movement time</source>
-        <translation type="unfinished">Movement time</translation>
+        <translation>Movement time</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>time (s)</translation>
     </message>
     <message>
         <source>mean movement time</source>
-        <translation type="unfinished"></translation>
+        <translation>mean movement time</translation>
     </message>
     <message>
         <source>Questionnaires and clinical scores</source>
-        <translation type="unfinished"></translation>
+        <translation>Questionnaires and clinical scores</translation>
     </message>
     <message>
         <source>No questionnaire or clinical score in the period.</source>
-        <translation type="unfinished"></translation>
+        <translation>No questionnaire or clinical score in the period.</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>%1 (%2, version %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2, version %3)</translation>
     </message>
     <message>
         <source>%1 side</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 side</translation>
     </message>
     <message>
         <source>range %1</source>
-        <translation type="unfinished"></translation>
+        <translation>range %1</translation>
     </message>
     <message>
         <source>Unconfirmed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Unconfirmed: %1</translation>
     </message>
     <message>
         <source>%1 further scales are in the CSV and FHIR exports.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 further scales are in the CSV and FHIR exports.</translation>
     </message>
     <message>
         <source>Assessment and plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Assessment and plan</translation>
     </message>
     <message>
         <source>Assessment</source>
-        <translation type="unfinished"></translation>
+        <translation>Assessment</translation>
     </message>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan</translation>
     </message>
     <message>
         <source>Role: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Role: %1</translation>
     </message>
     <message>
         <source>Date:</source>
-        <translation type="unfinished"></translation>
+        <translation>Date:</translation>
     </message>
     <message>
         <source>Signature:</source>
-        <translation type="unfinished"></translation>
+        <translation>Signature:</translation>
     </message>
 </context>
 <context>
@@ -880,103 +880,103 @@
     <name>egoreach::ui::ExportDialog</name>
     <message>
         <source>Export %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Export %1</translation>
     </message>
     <message>
         <source>Progress report (PDF)</source>
-        <translation type="unfinished"></translation>
+        <translation>Progress report (PDF)</translation>
     </message>
     <message>
         <source>Tables (CSV, a new folder)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tables (CSV, a new folder)</translation>
     </message>
     <message>
         <source>FHIR R4 bundle (JSON)</source>
-        <translation type="unfinished"></translation>
+        <translation>FHIR R4 bundle (JSON)</translation>
     </message>
     <message>
         <source>&amp;Format:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Format:</translation>
     </message>
     <message>
         <source>&amp;To:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;To:</translation>
     </message>
     <message>
         <source>Identity:</source>
-        <translation type="unfinished"></translation>
+        <translation>Identity:</translation>
     </message>
     <message>
         <source>Empty: a box to write in on the printed report</source>
-        <translation type="unfinished"></translation>
+        <translation>Empty: a box to write in on the printed report</translation>
     </message>
     <message>
         <source>&amp;Assessment:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Assessment:</translation>
     </message>
     <message>
         <source>&amp;Plan:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Plan:</translation>
     </message>
     <message>
         <source>&amp;Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Browse…</translation>
     </message>
     <message>
         <source>&amp;Save to:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Save to:</translation>
     </message>
     <message>
         <source>Save to</source>
-        <translation type="unfinished"></translation>
+        <translation>Save to</translation>
     </message>
     <message>
         <source>&amp;Export</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Export</translation>
     </message>
     <message>
         <source>Export to</source>
-        <translation type="unfinished"></translation>
+        <translation>Export to</translation>
     </message>
     <message>
         <source>Only staff can export patient data.</source>
-        <translation type="unfinished"></translation>
+        <translation>Only staff can export patient data.</translation>
     </message>
     <message>
         <source>The period starts after it ends.</source>
-        <translation type="unfinished"></translation>
+        <translation>The period starts after it ends.</translation>
     </message>
     <message>
         <source>Choose where to save the export.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choose where to save the export.</translation>
     </message>
     <message>
         <source>Exporting %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporting %1…</translation>
     </message>
     <message>
         <source>The export failed, nothing was written to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>The export failed, nothing was written to %1: %2</translation>
     </message>
     <message>
         <source>Exported the progress report of %1 to %2 (%3 pages).</source>
-        <translation type="unfinished"></translation>
+        <translation>Exported the progress report of %1 to %2 (%3 pages).</translation>
     </message>
     <message>
         <source>Exported %1 to %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exported %1 to %2.</translation>
     </message>
     <message>
         <source>Fro&amp;m:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fro&amp;m:</translation>
     </message>
     <message>
         <source>Include the patient&apos;s &amp;name (identified export)</source>
-        <translation type="unfinished"></translation>
+        <translation>Include the patient&apos;s &amp;name (identified export)</translation>
     </message>
     <message>
         <source>S&amp;igned by:</source>
-        <translation type="unfinished"></translation>
+        <translation>S&amp;igned by:</translation>
     </message>
 </context>
 <context>
@@ -1700,7 +1700,7 @@ Calibrated %2</translation>
     </message>
     <message>
         <source>E&amp;xport…</source>
-        <translation type="unfinished"></translation>
+        <translation>E&amp;xport…</translation>
     </message>
 </context>
 <context>

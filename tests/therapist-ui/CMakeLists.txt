@@ -8,7 +8,7 @@ target_compile_definitions(egoreach_ui_test_support PRIVATE
 egoreach_target_warnings(egoreach_ui_test_support)
 
 foreach(unit login patients calibration programs progress kiosk admin accessibility translations
-        workflow sessions export)
+        workflow sessions export report)
   egoreach_add_test(test_ui_${unit} SOURCES test_ui_${unit}.cpp
     LIBRARIES egoreach_ui_test_support XVFB LABEL ui)
 endforeach()
