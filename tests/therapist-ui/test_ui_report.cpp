@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "egoreach/db/assessments.h"
 #include "egoreach/db/demo_clinic.h"
@@ -16,6 +17,7 @@
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/staircase_runs.h"
 #include "egoreach/db/trials.h"
+#include "report/report_chart.h"
 #include "report/report_model.h"
 
 using namespace egoreach;
@@ -28,6 +30,7 @@ class TestUiReport : public QObject {
   void jnds_and_scores_of_the_period();
   void name_only_when_identified();
   void bad_requests_are_refused();
+  void chart_ticks_are_round_and_cover_the_data();
 
  private:
   report::ReportRequest request(QDate from, QDate to) const {
@@ -195,6 +198,30 @@ void TestUiReport::bad_requests_are_refused() {
   kiosk.role = db::Role::kPatientKiosk;
   kiosk.patient_id = patient_;
   QVERIFY(!report::gather_report(*database_, kiosk, request(QDate(2020, 1, 1), QDate(2026, 5, 1))));
+}
+
+// Over ranges from 1e-3 to 1e4 wide, anywhere from -1e4 to 1e4: the ticks start at or
+// below the low end and end at or above the high end, are evenly spaced by 1, 2 or 5 x
+// 10^k, and are neither too few nor too many for the five asked.
+void TestUiReport::chart_ticks_are_round_and_cover_the_data() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> where(-1e4, 1e4), width_exp(-3.0, 4.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double low = where(rng);
+    const double high = low + std::pow(10.0, width_exp(rng));
+    const std::vector<double> ticks = report::round_ticks(low, high, 5);
+    QVERIFY(ticks.size() >= 3 && ticks.size() <= 12);
+    const double step = ticks[1] - ticks[0];
+    QVERIFY(ticks.front() <= low + step * 1e-6 && ticks.front() > low - step);
+    QVERIFY(ticks.back() >= high - step * 1e-6 && ticks.back() < high + step);
+    const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    QVERIFY2(std::abs(mantissa - 1) < 1e-6 || std::abs(mantissa - 2) < 1e-6 ||
+                 std::abs(mantissa - 5) < 1e-6,
+             qPrintable(QString::number(step)));
+    for (std::size_t k = 1; k < ticks.size(); ++k)
+      QVERIFY(std::abs(ticks[k] - ticks[k - 1] - step) < step * 1e-6);
+    QVERIFY(std::abs(std::remainder(ticks.front(), step)) < step * 1e-6);
+  }
 }
 
 QTEST_GUILESS_MAIN(TestUiReport)

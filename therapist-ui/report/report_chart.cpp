@@ -20,8 +20,11 @@ std::vector<double> round_ticks(double low, double high, int wanted) {
     if (step >= raw)
       break;
   }
+  // From the round value at or below `low` to the one at or above `high`.
+  const double first = std::floor(low / step + 1e-9) * step;
+  const double last = std::ceil(high / step - 1e-9) * step;
   std::vector<double> ticks;
-  for (double v = std::ceil(low / step - 1e-9) * step; v <= high + step * 1e-9; v += step)
+  for (double v = first; v <= last + step * 1e-9; v += step)
     ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
   return ticks;
 }

@@ -31,7 +31,8 @@ struct ChartSpec {
   std::vector<ChartSeries> series;
 };
 
-// Round tick values covering [low, high] (about `wanted` of them); low < high.
+// Round tick values (1, 2 or 5 x 10^k apart, about `wanted` of them) from the one at or
+// below `low` to the one at or above `high`; low < high.
 std::vector<double> round_ticks(double low, double high, int wanted);
 
 // Draws `spec` in `area` (device units of the painter), its texts in `locale`.

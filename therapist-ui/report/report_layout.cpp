@@ -206,15 +206,18 @@ class Layout {
       }
       y_ += h;
     };
-    ensure(row_height(titles, bold_) + (rows.empty() ? 0 : row_height(rows.front(), body_)));
-    draw_row(titles, bold_, true);
+    // Tables in the small font, so that nine columns fit the width of A4.
+    QFont header = small_;
+    header.setBold(true);
+    ensure(row_height(titles, header) + (rows.empty() ? 0 : row_height(rows.front(), small_)));
+    draw_row(titles, header, true);
     for (const QStringList& cells : rows) {
-      const double h = row_height(cells, body_);
+      const double h = row_height(cells, small_);
       if (y_ + h > bottom()) {
         start_page();
-        draw_row(titles, bold_, true);
+        draw_row(titles, header, true);
       }
-      draw_row(cells, body_, false);
+      draw_row(cells, small_, false);
       step();
     }
     y_ += line_height(body_) * 0.5;
@@ -311,15 +314,15 @@ class Layout {
                       number(s.movement_time_s, 2), number(s.sparc, 2)});
     }
     const Qt::Alignment right = Qt::AlignRight;
-    table({{ProgressReport::tr("#"), 0.05, right},
-           {ProgressReport::tr("Date"), 0.18},
-           {ProgressReport::tr("Game"), 0.14},
-           {ProgressReport::tr("Status"), 0.12},
-           {ProgressReport::tr("Trials"), 0.07, right},
-           {ProgressReport::tr("Success"), 0.09, right},
-           {ProgressReport::tr("Gain"), 0.15, right},
-           {ProgressReport::tr("Movement time (s)"), 0.11, right},
-           {ProgressReport::tr("SPARC"), 0.09, right}},
+    table({{ProgressReport::tr("#"), 0.04, right},
+           {ProgressReport::tr("Date"), 0.16},
+           {ProgressReport::tr("Game"), 0.13},
+           {ProgressReport::tr("Status"), 0.13},
+           {ProgressReport::tr("Trials"), 0.09, right},
+           {ProgressReport::tr("Success"), 0.08, right},
+           {ProgressReport::tr("Gain"), 0.14, right},
+           {ProgressReport::tr("Movement time (s)"), 0.15, right},
+           {ProgressReport::tr("SPARC"), 0.08, right}},
           rows);
   }
 
