@@ -17,11 +17,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "egoreach/db/demo_clinic.h"
 #include "egoreach/db/patients.h"
 #include "patients/patient_page.h"
 #include "report/export_dialog.h"
 #include "report/report_model.h"
+#include "ui_test_support.h"
 
 using namespace egoreach;
 using namespace egoreach::ui;
@@ -60,18 +60,10 @@ class TestUiExport : public QObject {
 void TestUiExport::initTestCase() {
   QStandardPaths::setTestModeEnabled(true);
   QVERIFY(dir_.isValid());
-  auto database = db::Database::open(
-      db::DatabaseLocation::sqlite(dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString()));
-  QVERIFY(database);
-  database_.emplace(std::move(database).value());
-  db::DemoOptions options;
-  options.patient_count = 2;
-  options.sessions_per_patient = 3;
-  options.trials_per_session = 6;
-  options.password_cost = db::PasswordCost::minimal();
-  auto demo = db::create_demo_clinic(*database_, options);
-  QVERIFY2(demo, demo ? "" : demo.error().c_str());
-  patient_ = demo.value().patient_ids.front();
+  auto demo = ui::testing::demo_database(dir_.filePath(QStringLiteral("clinic.sqlite")), 2, 3, 6);
+  QVERIFY(demo);
+  database_.emplace(std::move(demo->database));
+  patient_ = demo->patient_ids.front();
   staff_.database = &*database_;
   staff_.principal = db::Principal::local_operator();
 }

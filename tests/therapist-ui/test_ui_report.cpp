@@ -11,7 +11,6 @@
 #include <random>
 
 #include "egoreach/db/assessments.h"
-#include "egoreach/db/demo_clinic.h"
 #include "egoreach/db/patients.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
@@ -19,6 +18,7 @@
 #include "egoreach/db/trials.h"
 #include "report/report_chart.h"
 #include "report/report_model.h"
+#include "ui_test_support.h"
 
 using namespace egoreach;
 
@@ -49,18 +49,10 @@ class TestUiReport : public QObject {
 
 void TestUiReport::initTestCase() {
   QVERIFY(dir_.isValid());
-  auto database = db::Database::open(
-      db::DatabaseLocation::sqlite(dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString()));
-  QVERIFY(database);
-  database_.emplace(std::move(database).value());
-  db::DemoOptions options;
-  options.patient_count = 1;
-  options.sessions_per_patient = 6;
-  options.trials_per_session = 5;
-  options.password_cost = db::PasswordCost::minimal();
-  auto demo = db::create_demo_clinic(*database_, options);
-  QVERIFY2(demo, demo ? "" : demo.error().c_str());
-  patient_ = demo.value().patient_ids.front();
+  auto demo = ui::testing::demo_database(dir_.filePath(QStringLiteral("clinic.sqlite")), 1, 6, 5);
+  QVERIFY(demo);
+  database_.emplace(std::move(demo->database));
+  patient_ = demo->patient_ids.front();
   auto sessions = db::SessionRepository(*database_).list_for_patient(who_, patient_);
   QVERIFY(sessions);
   sessions_ = sessions.value();

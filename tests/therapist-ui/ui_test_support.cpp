@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include "egoreach/db/accounts.h"
+#include "egoreach/db/demo_clinic.h"
 #include "egoreach/db/patients.h"
 
 namespace egoreach::ui::testing {
@@ -100,6 +101,26 @@ QStringList visible_texts(QWidget* root) {
   }
   texts.removeAll(QString());
   return texts;
+}
+
+std::optional<DemoDatabase> demo_database(const QString& path, int patients,
+                                          int sessions_per_patient, int trials_per_session) {
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(path.toStdString()));
+  if (!database) {
+    qWarning("%s", database.error().c_str());
+    return std::nullopt;
+  }
+  db::DemoOptions options;
+  options.patient_count = patients;
+  options.sessions_per_patient = sessions_per_patient;
+  options.trials_per_session = trials_per_session;
+  options.password_cost = TestClinic::cost();
+  auto demo = db::create_demo_clinic(database.value(), options);
+  if (!demo) {
+    qWarning("%s", demo.error().c_str());
+    return std::nullopt;
+  }
+  return DemoDatabase{std::move(database).value(), demo.value().patient_ids};
 }
 
 }  // namespace egoreach::ui::testing

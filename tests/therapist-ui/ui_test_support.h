@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <QStringList>
 #include <QTemporaryDir>
@@ -40,6 +41,15 @@ class TestClinic {
   QTemporaryDir dir_;
   std::optional<db::Database> database_;
 };
+
+// A demonstration clinic (db/demo_clinic.h, lowest password cost) in a new SQLite file
+// `path` of `patients` patients; empty, with the error printed, when it cannot be made.
+struct DemoDatabase {
+  db::Database database;
+  std::vector<std::int64_t> patient_ids;
+};
+std::optional<DemoDatabase> demo_database(const QString& path, int patients,
+                                          int sessions_per_patient, int trials_per_session);
 
 // Every text a person can read in the visible part of `root`: labels, buttons, line edits,
 // window titles, tab and group titles, table headers and cells.
