@@ -11,6 +11,7 @@ packages=(
   libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth libxxf86vm-dev
   libgtest-dev libbenchmark-dev clang-format
   librsvg2-bin dpkg-dev file lintian desktop-file-utils appstream man-db
+  poppler-utils fonts-dejavu-core
   postgresql
   qemu-user
   nodejs

@@ -9,10 +9,12 @@ egoreach_target_warnings(egoreach_ui_test_support)
 
 foreach(unit login patients calibration programs progress kiosk admin accessibility translations
         questionnaires
-        workflow sessions)
+        workflow sessions export report)
   egoreach_add_test(test_ui_${unit} SOURCES test_ui_${unit}.cpp
     LIBRARIES egoreach_ui_test_support XVFB LABEL ui)
 endforeach()
+target_compile_definitions(test_ui_export PRIVATE
+  EGOREACH_FHIR_VALIDATOR_DIR="${PROJECT_SOURCE_DIR}/tests/db/fhir-validator")
 # The dashboard on the PostgreSQL test server (skipped without EGOREACH_TEST_PGSQL).
 egoreach_add_test(test_ui_postgresql SOURCES test_ui_postgresql.cpp
   LIBRARIES egoreach_ui_test_support egoreach_db_test_support XVFB LABEL ui)

@@ -22,6 +22,7 @@
 #include "egoreach/db/programs.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
+#include "report/export_dialog.h"
 #include "sessions/session_monitor.h"
 
 namespace egoreach::ui {
@@ -105,6 +106,11 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   auto* scales = new QPushButton(tr("&Questionnaires and scales…"));
   scales->setObjectName(QStringLiteral("open_questionnaires"));
   head->addWidget(scales);
+  // Exports are staff only (the data layer refuses the kiosk too).
+  auto* export_button = new QPushButton(tr("E&xport…"));
+  export_button->setObjectName(QStringLiteral("open_export"));
+  export_button->setVisible(context_.principal.is_staff());
+  head->addWidget(export_button);
   archive_ = new QPushButton;
   archive_->setObjectName(QStringLiteral("archive_patient"));
   head->addWidget(archive_);
@@ -184,6 +190,10 @@ PatientPage::PatientPage(const DashboardContext& context, QWidget* parent)
   connect(progress, &QPushButton::clicked, this, [this] { emit progress_requested(patient_id_); });
   connect(scales, &QPushButton::clicked, this,
           [this] { emit questionnaires_requested(patient_id_); });
+  connect(export_button, &QPushButton::clicked, this, [this] {
+    ExportDialog dialog(context_, patient_id_, this);
+    dialog.exec();
+  });
   connect(archive_, &QPushButton::clicked, this, [this] { toggle_archived(); });
   connect(sessions_view_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit session_opened(sessions_->index(index.row(), 0).data(kSessionIdRole).toLongLong());
