@@ -13,6 +13,7 @@ add_library(egoreach_session STATIC
   session/demo_sessions.cpp
   session/progress_lines.cpp
   session/stoppable_clock.cpp
+  session/questionnaire_phase.cpp
   cli/json_writer.cpp
 )
 add_library(egoreach::session ALIAS egoreach_session)

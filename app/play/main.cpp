@@ -2,18 +2,24 @@
 // that crashes never takes the dashboard or the patient's data down with it.
 //   egoreach-play --game NAME --db PATH --patient ID [--session ID]
 //                 [--xr | --desktop | --headless] [--motion FILE.bvh] [--trials N] [--seed S]
+//                 [--questionnaire ID[,ID...]] [--language CODE]
 //   egoreach-play --list-games
 // --xr (the default) plays in a headset through the system's OpenXR runtime, with the
 // therapist's spectator window when there is a display; --desktop plays in a window (the
 // mouse or --motion drives the hand); --headless shows nothing: a simulated patient (or
 // --motion) plays through the real game code and database writes.
 // --session ID plays the session the dashboard planned (its trials and gain; JSON progress
-// lines, session/progress_lines.h). SIGTERM or SIGINT stops the session at the next frame:
+// lines, session/progress_lines.h). --questionnaire asks the catalogue's questionnaires after
+// the last trial, on the panel, in --language (default en; English where untranslated):
+// each completed one is stored, one left unfinished stores nothing (session/
+// questionnaire_phase.h). Headless sessions ask none: a simulated patient's opinions are not
+// data. SIGTERM or SIGINT stops the session at the next frame:
 // the trial under way is dropped, the committed ones kept, the session ends 'stopped'.
 // Exit status: 0 completed, 1 an error (refused, or the session aborted or interrupted),
 // 2 a usage error, 3 stopped on request.
 
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +32,10 @@
 
 #include "cli/argument_list.h"
 #include "desktop_mode.h"
+#include "egoreach/core/instruments/catalogue.h"
 #include "egoreach/db/database.h"
+#include "egoreach/db/instrument_definitions.h"
+#include "framework/questionnaire_form.h"
 #include "game_registry.h"
 #include "headset_mode.h"
 #include "session/headless_session.h"
@@ -62,15 +71,53 @@ bool has_environment(const char* name) {
   return value != nullptr && *value != '\0';
 }
 
+// The instruments of --questionnaire, with the texts the clinic imported: each id once, of
+// the catalogue, one a patient answers on a panel; errors name the id.
+egoreach::Result<std::vector<egoreach::instruments::Instrument>> questionnaires_of(
+    const std::string& list, const egoreach::db::Database& database,
+    const egoreach::db::Principal& who, const std::string& language) {
+  using namespace egoreach;
+  auto built_in = instruments::load_default_catalogue();
+  if (!built_in)
+    return Error{built_in.error()};
+  auto catalogue = db::InstrumentDefinitionRepository(database).apply(who, built_in.value());
+  if (!catalogue)
+    return Error{catalogue.error()};
+  std::vector<instruments::Instrument> chosen;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', start);
+    const std::string id = list.substr(start, comma == std::string::npos ? comma : comma - start);
+    auto found = catalogue.value().lookup(id);
+    if (!found)
+      return Error{"--questionnaire: " + found.error()};
+    for (const instruments::Instrument& earlier : chosen) {
+      if (earlier.id == id)
+        return make_error("--questionnaire: '" + id + "' is listed twice");
+    }
+    if (auto form = games::QuestionnaireForm::create(*found.value(), language); !form)
+      return Error{"--questionnaire: " + form.error()};
+    chosen.push_back(*found.value());
+    if (comma == std::string::npos)
+      return chosen;
+    start = comma + 1;
+  }
+}
+
+bool is_language_code(const std::string& code) {
+  return code.size() == 2 && std::islower(static_cast<unsigned char>(code[0])) &&
+         std::islower(static_cast<unsigned char>(code[1]));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace egoreach;
   const std::vector<std::string> raw(argv + 1, argv + argc);
-  auto parsed =
-      cli::ArgumentList::parse("egoreach-play", raw,
-                               {{"game", "db", "patient", "session", "motion", "trials", "seed"},
-                                {"xr", "desktop", "headless", "list-games"}});
+  auto parsed = cli::ArgumentList::parse("egoreach-play", raw,
+                                         {{"game", "db", "patient", "session", "motion", "trials",
+                                           "seed", "questionnaire", "language"},
+                                          {"xr", "desktop", "headless", "list-games"}});
   if (!parsed)
     return fail(parsed.error(), 2);
   const cli::ArgumentList& args = parsed.value();
@@ -89,13 +136,23 @@ int main(int argc, char** argv) {
   if (!args.value("game") || !args.value("db") || !args.value("patient"))
     return fail(
         "usage: egoreach-play --game NAME --db PATH --patient ID [--session ID] [--xr | "
-        "--desktop | --headless] [--motion FILE.bvh] [--trials N] [--seed S] | --list-games",
+        "--desktop | --headless] [--motion FILE.bvh] [--trials N] [--seed S] [--questionnaire "
+        "ID[,ID...]] [--language CODE] | --list-games",
         2);
   if (!headless && !desktop && args.value("motion"))
     return fail(
         "--motion drives the hand in --desktop and --headless; in --xr the headset does (a "
         "simulated runtime replays a recording from EGOREACH_SIMXR_MOTION)",
         2);
+  if (headless && args.value("questionnaire"))
+    return fail(
+        "--questionnaire: questionnaires are answered by the patient in --xr or --desktop; a "
+        "headless session's simulated patient has no opinions to record",
+        2);
+  if (args.value("language") && !is_language_code(*args.value("language")))
+    return fail("--language: '" + *args.value("language") +
+                    "' is not a two-letter language code (en, fr, de, it)",
+                2);
   session::HeadlessOptions options;
   if (args.value("session")) {
     auto id = args.integer("session");
@@ -132,6 +189,15 @@ int main(int argc, char** argv) {
   if (!database)
     return fail(database.error());
   const db::Principal who = db::Principal::local_operator();
+  if (args.value("language"))
+    options.language = *args.value("language");
+  if (args.value("questionnaire")) {
+    auto asked =
+        questionnaires_of(*args.value("questionnaire"), database.value(), who, options.language);
+    if (!asked)
+      return fail(asked.error(), 2);
+    options.questionnaires = std::move(asked).value();
+  }
 
   // The window system, for the desktop window or the headset's spectator window. The headset
   // renders through OpenXR's Xlib binding, so its window needs X11; without it a headset
@@ -160,5 +226,12 @@ int main(int argc, char** argv) {
   if (!result)
     return fail(result.error());
   session::print_session_summary(stdout, result.value());
-  return result.value().stopped ? kExitStopped : 0;
+  if (result.value().stopped)
+    return kExitStopped;
+  if (const auto& asked = result.value().questionnaires; asked && asked->unfinished) {
+    fail("the questionnaire was not completed (" + *asked->unfinished +
+         "): none of its answers are stored; the session's trials are");
+    return asked->stopped ? kExitStopped : 1;
+  }
+  return 0;
 }

@@ -139,11 +139,20 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
       message += "; " + ended.error();
     return make_error(message);
   }
-  mode.finish();
   SessionResult result;
   result.session_id = sink.value()->session_id();
   result.report = std::move(report).value();
   result.dropped_frames = sink.value()->dropped_frames();
+  if (!options.questionnaires.empty()) {
+    auto asked = run_questionnaires(database, who, options.patient_id, result.session_id,
+                                    options.questionnaires, options.language, mode, options.stop);
+    if (!asked) {
+      mode.finish();
+      return Error{asked.error()};
+    }
+    result.questionnaires = std::move(asked).value();
+  }
+  mode.finish();
   if (options.game == "calibration") {
     // The body the session played (measured, or Drillis & Contini's ratios of the height);
     // the eye height in their proportion of the stature.
@@ -173,6 +182,11 @@ void print_session_summary(std::FILE* out, const SessionResult& result) {
                r.gain.gain_db, r.gain.policy.c_str());
   for (const calibration::NamedValue& v : r.summary)
     std::fprintf(out, "%s %.4g %s\n", v.name.c_str(), v.value, v.unit.c_str());
+  if (result.questionnaires) {
+    for (const StoredQuestionnaire& q : result.questionnaires->stored)
+      std::fprintf(out, "stored questionnaire %s response %lld\n", q.instrument.c_str(),
+                   static_cast<long long>(q.response_id));
+  }
   if (result.calibration) {
     const calibration::Censoring censoring = result.calibration->censoring;
     std::fprintf(out, "stored calibration %lld: jnd %.3g dB (x%.2f) se %.2g dB%s%s\n",

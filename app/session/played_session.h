@@ -14,14 +14,18 @@
 // A session planned ahead (SessionOptions::session_id, the dashboard's) must be planned, of
 // this patient and this game; it is claimed (once: another process may not play it too)
 // and played with its trials and its gain, with JSON progress lines (progress_lines.h).
+// Questionnaires asked (SessionOptions::questionnaires) follow the last trial, before the
+// mode finishes (questionnaire_phase.h); a session that did not complete asks none.
 
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "egoreach/core/body/body_model.h"
+#include "egoreach/core/instruments/instrument.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/principal.h"
 #include "framework/frame_clock.h"
@@ -30,6 +34,7 @@
 #include "framework/input_source.h"
 #include "framework/trial_sink.h"
 #include "session/calibration_result.h"
+#include "session/questionnaire_phase.h"
 #include "session/session_plan.h"
 
 namespace egoreach::session {
@@ -47,6 +52,10 @@ struct SessionOptions {
   std::FILE* progress = stdout;  // "committed trial <n>" lines, or JSON for a planned session
   std::optional<std::int64_t> session_id;   // a planned session to claim and play
   const std::atomic<bool>* stop = nullptr;  // once true, the session stops at the next frame
+  // Asked after the last trial, in order (each one a QuestionnaireForm accepts), in
+  // `language` (English where a text is untranslated).
+  std::vector<instruments::Instrument> questionnaires;
+  std::string language = "en";
 };
 
 struct SessionResult {
@@ -55,6 +64,7 @@ struct SessionResult {
   std::uint64_t dropped_frames = 0;
   std::optional<StoredCalibration> calibration;  // after a calibration session
   bool stopped = false;  // a stop request ended it early (report: the committed trials)
+  std::optional<QuestionnaireOutcome> questionnaires;  // when some were asked
 };
 
 class PlayMode {
@@ -83,7 +93,8 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
                                   const SessionOptions& options, PlayMode& mode);
 
 // After the "committed trial" lines: "session <id> <game>: <n> trials, <k> successes, gain
-// <g> dB (<policy>)", then one "<name> <value> <unit>" line per summary value of the game.
+// <g> dB (<policy>)", then one "<name> <value> <unit>" line per summary value of the game,
+// then "stored questionnaire <instrument> response <id>" for each questionnaire answered.
 void print_session_summary(std::FILE* out, const SessionResult& result);
 
 }  // namespace egoreach::session

@@ -26,4 +26,24 @@ std::optional<calibration::Answer> desktop_answer(const DesktopInput& input,
   return std::nullopt;
 }
 
+std::optional<games::FormAction> desktop_form_action(const DesktopInput& input,
+                                                     const DesktopWindow& window,
+                                                     const render::QuestionPanel& panel) {
+  const games::FormPage* page = panel.form();
+  if (page == nullptr)
+    return std::nullopt;
+  if (input.clicked) {
+    const int button = cursor_pointing(window, panel).button;
+    if (button >= 0)
+      return games::FormAction{games::FormAction::Kind::kPress, button};
+  }
+  if (input.key_confirm) {
+    const int confirm = static_cast<int>(page->buttons.size()) - 1;
+    return games::FormAction{games::FormAction::Kind::kPress, confirm};
+  }
+  if (input.key_moves != 0)
+    return games::FormAction{games::FormAction::Kind::kMove, input.key_moves > 0 ? 1 : -1};
+  return std::nullopt;
+}
+
 }  // namespace egoreach::desktop

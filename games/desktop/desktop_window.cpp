@@ -77,6 +77,8 @@ DesktopInput DesktopWindow::take_input() {
   input_.clicked = false;
   input_.wheel_steps = 0.0f;
   input_.key_answer.reset();
+  input_.key_moves = 0;
+  input_.key_confirm = false;
   return out;
 }
 
@@ -118,6 +120,12 @@ void DesktopWindow::keyPressEvent(QKeyEvent* event) {
     input_.key_answer = calibration::Answer::yes;
   else if (event->key() == Qt::Key_N)
     input_.key_answer = calibration::Answer::no;
+  else if (event->key() == Qt::Key_Right)
+    ++input_.key_moves;
+  else if (event->key() == Qt::Key_Left)
+    --input_.key_moves;
+  else if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter)
+    input_.key_confirm = true;
 }
 
 }  // namespace egoreach::desktop

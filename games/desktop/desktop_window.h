@@ -28,6 +28,8 @@ struct DesktopInput {
   bool clicked = false;                           // the left button went down
   float wheel_steps = 0.0f;                       // away from the viewer positive
   std::optional<calibration::Answer> key_answer;  // Y or N pressed
+  int key_moves = 0;                              // Right arrow presses minus Left ones
+  bool key_confirm = false;                       // Enter or Return pressed
 };
 
 class DesktopWindow final : public QWindow {

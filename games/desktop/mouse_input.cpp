@@ -85,4 +85,8 @@ std::optional<calibration::Answer> MouseInput::answer_question(double, double) {
   return desktop_answer(frame_input_, window_, panel_);
 }
 
+std::optional<games::FormAction> MouseInput::form_action(double) {
+  return desktop_form_action(frame_input_, window_, panel_);
+}
+
 }  // namespace egoreach::desktop

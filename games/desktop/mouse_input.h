@@ -39,6 +39,7 @@ class MouseInput final : public games::InputSource {
                double time_s) override;
   void pose_at(double time_s, Pose& pose) override;
   std::optional<calibration::Answer> answer_question(double gain_db, double time_s) override;
+  std::optional<games::FormAction> form_action(double time_s) override;
 
   // Where the palm was sent in the last pose_at (empty before the cursor was seen).
   const std::optional<glm::vec3>& palm_goal_world_m() const { return palm_goal_; }

@@ -31,6 +31,7 @@ class ReplayInput final : public games::InputSource {
   }
   void pose_at(double time_s, Pose& pose) override;
   std::optional<calibration::Answer> answer_question(double gain_db, double time_s) override;
+  std::optional<games::FormAction> form_action(double time_s) override;
 
  private:
   ReplayInput(DesktopWindow& window, const render::QuestionPanel& panel)

@@ -1,6 +1,7 @@
 # The shared game framework.
 target_sources(egoreach_games PRIVATE
   game_parameters.cpp
+  questionnaire_form.cpp
   scene.cpp
   session_runner.cpp
   simulated_input.cpp

@@ -11,6 +11,7 @@
 #include "egoreach/core/skeleton/pose.h"
 #include "egoreach/core/skeleton/skeleton.h"
 #include "egoreach/core/task/body_target.h"
+#include "framework/form_page.h"
 #include "framework/scene.h"
 
 namespace egoreach::games {
@@ -31,6 +32,9 @@ class InputSource {
   // question appears (time_s) until there is one: a simulated patient answers at once, a
   // patient pointing at the panel's buttons when they press select.
   virtual std::optional<calibration::Answer> answer_question(double gain_db, double time_s) = 0;
+  // What the patient did on the questionnaire page the scene shows (Scene::form), asked once
+  // per frame while it is shown; none for an input nobody answers with.
+  virtual std::optional<FormAction> form_action(double /*time_s*/) { return std::nullopt; }
 };
 
 }  // namespace egoreach::games

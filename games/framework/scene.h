@@ -4,10 +4,13 @@
 // preview or a simulated patient reads the same description.
 // Units: metres; frame: world.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "framework/form_page.h"
 
 namespace egoreach::games {
 
@@ -33,7 +36,8 @@ struct Scene {
   // Incremented each time a new target becomes active, so that an observer (a simulated
   // patient) sees a new go signal even when the same spot is shown twice in a row.
   int activation_serial = 0;
-  std::string question;  // non-empty while the detection question is asked
+  std::string question;          // non-empty while the detection question is asked
+  std::optional<FormPage> form;  // a questionnaire's page, after the session's trials
 
   const SceneTarget* active_target() const {
     return active >= 0 && active < static_cast<int>(targets.size())

@@ -27,6 +27,7 @@ inline constexpr glm::vec4 kPanel{0.10f, 0.14f, 0.22f, 1.0f};
 inline constexpr glm::vec4 kPanelText{0.96f, 0.96f, 0.96f, 1.0f};
 inline constexpr glm::vec4 kButton{0.27f, 0.33f, 0.45f, 1.0f};
 inline constexpr glm::vec4 kButtonHover{0.30f, 0.62f, 0.95f, 1.0f};
+inline constexpr glm::vec4 kButtonChosen{0.20f, 0.70f, 0.35f, 1.0f};  // an answer not confirmed
 inline constexpr glm::vec4 kPointer{0.95f, 0.95f, 1.0f, 1.0f};
 
 }  // namespace egoreach::render::palette

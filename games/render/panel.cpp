@@ -43,6 +43,12 @@ Panel::Panel(PanelContent content, const PanelPlacement& placement)
   assert(inner_m > cell_width(kTitleCellM));
   const int chars = std::max(1, static_cast<int>(inner_m / cell_width(kTextCellM)));
   lines_ = wrap_text(content_.text, chars);
+  if (!content_.notes.empty())
+    lines_.emplace_back();
+  for (const std::string& note : content_.notes) {
+    for (std::string& line : wrap_text(note, chars))
+      lines_.push_back(std::move(line));
+  }
   const float title_h = content_.title.empty() ? 0.0f : kTitleCellM + kGapM;
   const float text_h = static_cast<float>(lines_.size()) * kTextCellM;
   const float buttons_h = content_.answers.empty() ? 0.0f : kGapM + kButtonHeightM;
@@ -128,7 +134,9 @@ void Panel::append(DrawList& out, int highlighted) const {
     const glm::vec2 half = 0.5f * (r.max_local_m - r.min_local_m);
     out.add_box(to_world(centre) + n * (0.5f * kButtonRaiseM), placement_.orientation,
                 {half.x, half.y, 0.5f * kButtonRaiseM},
-                static_cast<int>(i) == highlighted ? palette::kButtonHover : palette::kButton,
+                static_cast<int>(i) == highlighted         ? palette::kButtonHover
+                : static_cast<int>(i) == content_.selected ? palette::kButtonChosen
+                                                           : palette::kButton,
                 1.0f);
     const std::string& label = content_.answers[i];
     const float label_w = static_cast<float>(label.size()) * cell_width(kButtonCellM);

@@ -21,7 +21,11 @@ namespace egoreach::render {
 struct PanelContent {
   std::string title;
   std::string text;
+  std::vector<std::string> notes;    // after the text, each on its own lines (a scale's anchors)
   std::vector<std::string> answers;  // one button each, left to right
+  int selected = -1;                 // the button shown as chosen; -1 for none
+
+  bool operator==(const PanelContent&) const = default;
 };
 
 struct PanelPlacement {
@@ -68,6 +72,7 @@ class Panel {
   const PanelPlacement& placement() const { return placement_; }
   float width_m() const { return placement_.width_m; }
   float height_m() const { return height_m_; }
+  // The text's lines, then an empty line and the notes' lines when there are notes.
   const std::vector<std::string>& text_lines() const { return lines_; }
   const std::vector<PanelRect>& buttons() const { return buttons_; }
 
@@ -77,7 +82,8 @@ class Panel {
   // from the face, starts behind it, or passes beside the panel.
   std::optional<PanelHit> hit(glm::vec3 origin_world_m, glm::vec3 direction_world) const;
 
-  // The panel, its buttons (`highlighted` in the hover colour; -1 for none) and its text.
+  // The panel, its buttons (`highlighted` in the hover colour, -1 for none; the selected one
+  // in the chosen colour) and its text.
   void append(DrawList& out, int highlighted) const;
 
  private:

@@ -6,6 +6,22 @@ namespace egoreach::render {
 
 void QuestionPanel::follow(const games::Scene& scene, glm::vec3 eye_world_m,
                            glm::vec3 view_direction_world) {
+  if (scene.form) {
+    if (form_ && *form_ == *scene.form)
+      return;
+    question_.clear();
+    const bool placed = panel_ && form_;
+    const PanelPlacement placement =
+        placed ? panel_->placement() : place_panel_before(eye_world_m, view_direction_world);
+    if (!form_ || form_->serial != scene.form->serial)
+      ++serial_;
+    form_ = scene.form;
+    panel_.emplace(
+        PanelContent{form_->title, form_->text, form_->notes, form_->buttons, form_->selected},
+        placement);
+    return;
+  }
+  form_.reset();
   if (scene.question.empty()) {
     panel_.reset();
     question_.clear();
@@ -14,7 +30,7 @@ void QuestionPanel::follow(const games::Scene& scene, glm::vec3 eye_world_m,
   if (panel_ && scene.question == question_)
     return;
   question_ = scene.question;
-  panel_.emplace(PanelContent{"Question", question_, {"Yes", "No"}},
+  panel_.emplace(PanelContent{"Question", question_, {}, {"Yes", "No"}, -1},
                  place_panel_before(eye_world_m, view_direction_world));
   ++serial_;
 }

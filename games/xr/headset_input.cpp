@@ -83,6 +83,14 @@ void HeadsetInput::observe(const games::Scene& scene, const task::HandSample& di
         std::array<glm::vec3, 2>{panel_.button_centre_world_m(render::QuestionPanel::kYesButton),
                                  panel_.button_centre_world_m(render::QuestionPanel::kNoButton)};
   }
+  if (const games::FormPage* page = panel_.form()) {
+    PatientForm form;
+    form.serial = static_cast<std::uint32_t>(panel_.serial());
+    form.selected = page->selected;
+    for (std::size_t b = 0; b < page->buttons.size(); ++b)
+      form.buttons_world_m.push_back(panel_.button_centre_world_m(static_cast<int>(b)));
+    s.form = std::move(form);
+  }
   session_.show_patient_scene(s);
 }
 
@@ -105,10 +113,10 @@ bool HeadsetInput::tracking_valid(double) const {
   return valid_;
 }
 
-std::optional<calibration::Answer> HeadsetInput::answer_question(double gain_db, double) {
-  question_gain_db_ = gain_db;
+std::optional<int> HeadsetInput::pressed_button() const {
   if (panel_.panel() == nullptr)
     return std::nullopt;
+  // Either hand may answer: a patient points with the arm that is less tired.
   for (int h = 0; h < tracking::kHandCount; ++h) {
     const tracking::DevicePose& aim = devices_.aim[static_cast<std::size_t>(h)];
     if (!session_.select_pressed(h) || !aim.valid)
@@ -116,8 +124,23 @@ std::optional<calibration::Answer> HeadsetInput::answer_question(double gain_db,
     const auto pointing =
         panel_.point(aim.position_m, aim.orientation * glm::vec3(0.0f, 0.0f, -1.0f));
     if (pointing.button >= 0)
-      return render::QuestionPanel::answer_of(pointing.button);
+      return pointing.button;
   }
+  return std::nullopt;
+}
+
+std::optional<calibration::Answer> HeadsetInput::answer_question(double gain_db, double) {
+  question_gain_db_ = gain_db;
+  if (const auto button = pressed_button())
+    return render::QuestionPanel::answer_of(*button);
+  return std::nullopt;
+}
+
+std::optional<games::FormAction> HeadsetInput::form_action(double) {
+  if (panel_.form() == nullptr)
+    return std::nullopt;
+  if (const auto button = pressed_button())
+    return games::FormAction{games::FormAction::Kind::kPress, *button};
   return std::nullopt;
 }
 

@@ -5,9 +5,11 @@
 // default humanoid at the patient's height, seated where the headset first sees the head
 // (the seated pose turned and moved so that its eyes meet the headset's). The detection
 // question is answered by pointing a controller's aim ray at the panel's Yes or No and
-// pressing select. On the simulated runtime its scripted patient is told, every frame, the
-// scene it sees (XR_EGOREACH_simulated_patient).
-// Units: metres, seconds; frame: world (headset_session.h).
+// pressing select; a questionnaire's page the same way, on a point of its scale then on
+// its confirm button (with either hand: any controller profile has an aim pose and select,
+// and a patient whose affected arm tires answers with the other; no thumbstick needed). On the
+// simulated runtime its scripted patient is told, every frame, the scene it sees
+// (XR_EGOREACH_simulated_patient). Units: metres, seconds; frame: world (headset_session.h).
 
 #include <memory>
 #include <optional>
@@ -36,6 +38,7 @@ class HeadsetInput final : public games::InputSource {
   void pose_at(double time_s, Pose& pose) override;
   bool tracking_valid(double time_s) const override;
   std::optional<calibration::Answer> answer_question(double gain_db, double time_s) override;
+  std::optional<games::FormAction> form_action(double time_s) override;
 
   // This frame's devices (after pose_at).
   const tracking::TrackedDevices& devices() const { return devices_; }
@@ -43,6 +46,8 @@ class HeadsetInput final : public games::InputSource {
 
  private:
   HeadsetInput(HeadsetSession& session, const render::QuestionPanel& panel, int hand);
+  // The panel's button a controller pointed at when its select went down this frame.
+  std::optional<int> pressed_button() const;
   // Places the seated pose under the headset's first head pose and starts the solver there.
   Status seat_patient(const tracking::DevicePose& head);
 

@@ -785,6 +785,16 @@ void HeadsetSession::show_patient_scene(const PatientScene& scene) {
     out.yesButtonPosition = to_xr((*scene.answer_buttons_world_m)[0]);
     out.noButtonPosition = to_xr((*scene.answer_buttons_world_m)[1]);
   }
+  XrSimulatedPatientFormEGOREACH form{XR_TYPE_SIMULATED_PATIENT_FORM_EGOREACH};
+  if (scene.form &&
+      scene.form->buttons_world_m.size() <= XR_SIMULATED_PATIENT_MAX_FORM_BUTTONS_EGOREACH) {
+    form.formSerial = scene.form->serial;
+    form.buttonCount = static_cast<std::uint32_t>(scene.form->buttons_world_m.size());
+    for (std::size_t b = 0; b < scene.form->buttons_world_m.size(); ++b)
+      form.buttonPositions[b] = to_xr(scene.form->buttons_world_m[b]);
+    form.selectedButton = scene.form->selected;
+    out.next = &form;
+  }
   if (const XrResult r = s.set_patient_scene(s.session, &out); XR_FAILED(r))
     s.stop("xrSetSimulatedPatientSceneEGOREACH", r);
 }

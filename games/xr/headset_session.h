@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -37,6 +38,14 @@ struct HeadsetOptions {
   float local_floor_below_head_m = 1.2f;
 };
 
+// A questionnaire's page as the scripted patient sees it: the item's serial, its buttons
+// (the scale's points left to right, then confirm) and the point chosen (-1 for none).
+struct PatientForm {
+  std::uint32_t serial = 0;
+  std::vector<glm::vec3> buttons_world_m;
+  int selected = -1;
+};
+
 // What the simulated runtime's scripted patient is told each frame
 // (XR_EGOREACH_simulated_patient), world frame.
 struct PatientScene {
@@ -52,6 +61,7 @@ struct PatientScene {
   std::uint32_t question_serial = 0;
   float question_gain_db = 0.0f;
   std::optional<std::array<glm::vec3, 2>> answer_buttons_world_m;  // yes, no
+  std::optional<PatientForm> form;
 };
 
 class HeadsetSession {

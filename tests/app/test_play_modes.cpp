@@ -8,7 +8,13 @@
 // position, in the swapchain format the client prefers among those the runtime lists: the
 // palette's sRGB bytes in an sRGB image, linear values otherwise, never encoded twice; a
 // runtime that fails mid-session leaves the committed trials and the session marked
-// interrupted.
+// interrupted. After the trials, --questionnaire veq is answered on the headset's panel by the
+// runtime's scripted patient (pointing and select, through the OpenXR actions, under the
+// validation layer) and stored with the session's id, its scores those of the published rule
+// recomputed here from the scripted answers; the dumped eye images show the panel with its
+// text where it projects; a session that ends during the questionnaire keeps its trials and
+// stores no response; an unknown id, a clinical scale or a headless session's questionnaire
+// is refused with nothing written.
 #include <QtTest>
 
 #include <QImage>
@@ -27,6 +33,7 @@
 #include <glm/vec3.hpp>
 
 #include "egoreach/db/database.h"
+#include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
 #include "played_patient.h"
@@ -43,6 +50,8 @@ struct Run {
 // The eyes the simulated runtime renders for these tests: small, so that a software
 // renderer keeps its frames paced.
 constexpr const char* kEyeSize = "240x264";
+// Frames after which the runtime ends a one-trial session during its questionnaire.
+constexpr int kCutAfterFrames = 700;
 
 // One eye image the simulated runtime dumped and where a world point projects in it.
 struct EyeImage {
@@ -144,12 +153,17 @@ class TestPlayModes : public QObject {
   void eye_images_are_encoded_for_the_chosen_format_data();
   void eye_images_are_encoded_for_the_chosen_format();
   void failing_runtime_interrupts_the_session();
+  void questionnaire_refusals_write_nothing_data();
+  void questionnaire_refusals_write_nothing();
+  void questionnaire_is_answered_in_the_headset();
+  void questionnaire_cut_short_stores_nothing();
 
  private:
   static Run play(const QStringList& args, const QProcessEnvironment& env, int timeout_ms = 180000);
   QStringList session_args(const QString& game, int trials, int seed = 3) const;
   QProcessEnvironment simulated_runtime(const QString& validation_file = {}) const;
   std::vector<db::Session> sessions() const;
+  std::vector<db::QuestionnaireResponse> responses() const;
   std::string db_path() const {
     return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
   }
@@ -204,6 +218,15 @@ std::vector<db::Session> TestPlayModes::sessions() const {
   auto list = db::SessionRepository(database.value())
                   .list_for_patient(db::Principal::local_operator(), patient_);
   return list ? list.value() : std::vector<db::Session>{};
+}
+
+std::vector<db::QuestionnaireResponse> TestPlayModes::responses() const {
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  if (!database)
+    return {};
+  auto list = db::QuestionnaireRepository(database.value())
+                  .list_for_patient(db::Principal::local_operator(), patient_);
+  return list ? list.value() : std::vector<db::QuestionnaireResponse>{};
 }
 
 void TestPlayModes::initTestCase() {
@@ -601,6 +624,165 @@ void TestPlayModes::failing_runtime_interrupts_the_session() {
   const int committed = static_cast<int>(r.out.count(QStringLiteral("committed trial")));
   QVERIFY2(committed >= 1 && committed < 10, qPrintable(r.out));
   QCOMPARE(static_cast<int>(stored.value().size()), committed);
+}
+
+void TestPlayModes::questionnaire_refusals_write_nothing_data() {
+  QTest::addColumn<QStringList>("args");
+  QTest::addColumn<QString>("named");
+  QTest::addColumn<int>("code");
+  QTest::newRow("unknown id") << QStringList{"--xr", "--questionnaire", "veq,nosuch"}
+                              << QStringLiteral("'nosuch'") << 2;
+  QTest::newRow("a clinical scale")
+      << QStringList{"--xr", "--questionnaire", "arat"} << QStringLiteral("'arat'") << 2;
+  QTest::newRow("twice") << QStringList{"--desktop", "--questionnaire", "sus,sus"}
+                         << QStringLiteral("'sus'") << 2;
+  QTest::newRow("headless") << QStringList{"--headless", "--questionnaire", "veq"}
+                            << QStringLiteral("--questionnaire") << 2;
+  QTest::newRow("a language that is not one")
+      << QStringList{"--xr", "--questionnaire", "veq", "--language", "english"}
+      << QStringLiteral("'english'") << 2;
+}
+
+void TestPlayModes::questionnaire_refusals_write_nothing() {
+  QFETCH(QStringList, args);
+  QFETCH(QString, named);
+  QFETCH(int, code);
+  const std::size_t sessions_before = sessions().size();
+  const std::size_t responses_before = responses().size();
+  const Run r = play(session_args(QStringLiteral("reaching"), 1) + args, simulated_runtime());
+  QCOMPARE(r.code, code);
+  QVERIFY2(r.err.contains(named), qPrintable(r.err));
+  QVERIFY(r.out.isEmpty());
+  QCOMPARE(sessions().size(), sessions_before);
+  QCOMPARE(responses().size(), responses_before);
+}
+
+void TestPlayModes::questionnaire_is_answered_in_the_headset() {
+  SKIP_WITHOUT_RUNTIME();
+  QTemporaryDir dump;
+  QVERIFY(dump.isValid());
+  const QString validation = dir_.filePath(QStringLiteral("validation-questionnaire.txt"));
+  QProcessEnvironment env = simulated_runtime(validation);
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP"), dump.path());
+  env.insert(QStringLiteral("EGOREACH_SIMXR_DUMP_EVERY"), QStringLiteral("15"));
+  // The point chosen on each item, from the lowest (VEQ: 1..7, so the answer is 1 + point).
+  const std::vector<int> points{6, 0, 3, 5, 1, 2, 4, 6, 6, 0, 2, 3};
+  QStringList listed;
+  for (int p : points)
+    listed << QString::number(p);
+  env.insert(QStringLiteral("EGOREACH_SIMXR_QUESTIONNAIRE_ANSWERS"), listed.join(','));
+  const Run r = play(session_args(QStringLiteral("reaching"), 1, 4) +
+                         QStringList{"--xr", "--questionnaire", "veq"},
+                     env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  QFile log(validation);
+  const QString messages =
+      log.open(QIODevice::ReadOnly) ? QString::fromLocal8Bit(log.readAll()).trimmed() : QString();
+  QVERIFY2(messages.isEmpty(), qPrintable(messages.left(3000)));
+  const db::Session session = sessions().back();
+  QCOMPARE(session.status, db::SessionStatus::kCompleted);
+  const std::vector<db::QuestionnaireResponse> all = responses();
+  QVERIFY(!all.empty());
+  const db::QuestionnaireResponse& response = all.back();
+  QVERIFY2(r.out.contains(QStringLiteral("stored questionnaire veq response %1").arg(response.id)),
+           qPrintable(r.out));
+  QCOMPARE(response.data.session_id, std::optional<std::int64_t>(session.id));
+  QCOMPARE(response.data.instrument, std::string("veq"));
+  QCOMPARE(response.data.instrument_version, std::string("1.0"));
+  // The answers the scripted patient pressed, item by item in the definition's order.
+  const std::vector<std::string> items{"ow1", "ow2", "ow3", "ow4", "ag1", "ag2",
+                                       "ag3", "ag4", "ch1", "ch2", "ch3", "ch4"};
+  QCOMPARE(response.data.answers.size(), items.size());
+  for (std::size_t i = 0; i < items.size(); ++i)
+    QCOMPARE(response.data.answers.at(items[i]), 1.0 + points[i]);
+  // Roth & Latoschik 2020: each factor the mean of its four items, no total.
+  const auto mean = [&](std::size_t first) {
+    return (4.0 + points[first] + points[first + 1] + points[first + 2] + points[first + 3]) / 4.0;
+  };
+  QCOMPARE(response.data.scores.size(), std::size_t{3});
+  QCOMPARE(response.data.scores.at("ownership"), mean(0));
+  QCOMPARE(response.data.scores.at("agency"), mean(4));
+  QCOMPARE(response.data.scores.at("change"), mean(8));
+
+  // The panel opens 0.75 m ahead of the head (the middle of the eyes), 12 cm below it,
+  // facing it; the patient keeps the head still, so each dumped frame's own eyes place it.
+  // Where its centre projects, the board's dark blue shows, and its letters' near-white
+  // pixels are around it (RGBA16F images: linear values).
+  const auto is_board = [](QColor c) {
+    return c.blue() > c.red() + 3 && c.red() < 30 && c.blue() < 60;
+  };
+  const auto is_letter = [](QColor c) {
+    return c.red() > 180 && c.green() > 180 && c.blue() > 180;
+  };
+  int frames_with_panel = 0;
+  for (const auto& [name, record] : dumped_records(dump.path())) {
+    const QJsonArray views =
+        QJsonDocument::fromJson(record).object()[QStringLiteral("views")].toArray();
+    if (views.size() != 2)
+      continue;
+    glm::vec3 head(0.0f);
+    glm::vec3 ahead(0.0f);
+    for (const QJsonValue& v : views) {
+      const QJsonObject pose = v.toObject()[QStringLiteral("pose")].toObject();
+      const QJsonArray p = pose[QStringLiteral("position")].toArray();
+      const QJsonArray q = pose[QStringLiteral("orientation")].toArray();
+      head +=
+          0.5f * glm::vec3(static_cast<float>(p[0].toDouble()), static_cast<float>(p[1].toDouble()),
+                           static_cast<float>(p[2].toDouble()));
+      const glm::quat o(static_cast<float>(q[3].toDouble()), static_cast<float>(q[0].toDouble()),
+                        static_cast<float>(q[1].toDouble()), static_cast<float>(q[2].toDouble()));
+      ahead += 0.5f * (o * glm::vec3(0.0f, 0.0f, -1.0f));
+    }
+    ahead.y = 0.0f;
+    ahead = glm::normalize(ahead);
+    const glm::vec3 centre = head + 0.75f * ahead - glm::vec3(0.0f, 0.12f, 0.0f);
+    const std::vector<EyeImage> eyes = dumped_eyes(dump.path(), record, centre);
+    bool shown = true;
+    for (const EyeImage& eye : eyes) {
+      if (!eye.in_front || !is_board(eye.image.pixelColor(eye.point_px.toPoint()))) {
+        shown = false;
+        break;
+      }
+      // Letters within the panel's half width around the centre (about 25 degrees).
+      const int reach_px = eye.image.width() / 5;
+      int letters = 0;
+      for (int row = std::max(0, eye.point_px.toPoint().y() - reach_px);
+           row < std::min(eye.image.height(), eye.point_px.toPoint().y() + reach_px); ++row)
+        for (int col = std::max(0, eye.point_px.toPoint().x() - reach_px);
+             col < std::min(eye.image.width(), eye.point_px.toPoint().x() + reach_px); ++col)
+          letters += is_letter(eye.image.pixelColor(col, row)) ? 1 : 0;
+      if (letters < 40)
+        shown = false;
+    }
+    frames_with_panel += shown ? 1 : 0;
+  }
+  QVERIFY2(frames_with_panel >= 10, qPrintable(QString::number(frames_with_panel)));
+}
+
+void TestPlayModes::questionnaire_cut_short_stores_nothing() {
+  SKIP_WITHOUT_RUNTIME();
+  QProcessEnvironment env = simulated_runtime();
+  // The runtime asks the application to exit (the headset taken off) after the trial and
+  // during the questionnaire: the trial takes its scripted patient about 2 s (of 90 Hz
+  // frames), the twelve items about 12 s more.
+  env.insert(QStringLiteral("EGOREACH_SIMXR_FRAMES"), QStringLiteral("%1").arg(kCutAfterFrames));
+  const std::size_t responses_before = responses().size();
+  const Run r = play(session_args(QStringLiteral("reaching"), 1, 4) +
+                         QStringList{"--xr", "--questionnaire", "veq"},
+                     env);
+  QVERIFY2(r.code == 1, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.out.contains(QStringLiteral("committed trial 1")), qPrintable(r.out));
+  QVERIFY2(r.err.contains(QStringLiteral("the questionnaire was not completed (veq: item ")),
+           qPrintable(r.err.right(3000)));
+  QVERIFY2(!r.out.contains(QStringLiteral("stored questionnaire")), qPrintable(r.out));
+  const db::Session session = sessions().back();
+  QCOMPARE(session.status, db::SessionStatus::kCompleted);
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), session.id);
+  QVERIFY(stored.ok() && stored.value().size() == 1);
+  QCOMPARE(responses().size(), responses_before);
 }
 
 QTEST_GUILESS_MAIN(TestPlayModes)

@@ -69,6 +69,26 @@ XrResult xrSetSimulatedPatientSceneEGOREACH(XrSession session,
     if (scene->answerButtonsValid == XR_TRUE)
       seen.buttons_m =
           std::array<glm::vec3, 2>{world(scene->yesButtonPosition), world(scene->noButtonPosition)};
+    for (const auto* chained = static_cast<const XrBaseInStructure*>(scene->next);
+         chained != nullptr; chained = chained->next) {
+      if (chained->type != XR_TYPE_SIMULATED_PATIENT_FORM_EGOREACH)
+        continue;
+      const auto* form = reinterpret_cast<const XrSimulatedPatientFormEGOREACH*>(chained);
+      if (form->buttonCount < 2 ||
+          form->buttonCount > XR_SIMULATED_PATIENT_MAX_FORM_BUTTONS_EGOREACH ||
+          form->selectedButton < -1 ||
+          form->selectedButton >= static_cast<std::int32_t>(form->buttonCount) - 1)
+        return fail(XR_ERROR_VALIDATION_FAILURE, where, "a form's button count or selection");
+      PatientScene::Form page;
+      page.serial = form->formSerial;
+      page.selected = form->selectedButton;
+      for (std::uint32_t b = 0; b < form->buttonCount; ++b) {
+        if (!finite(form->buttonPositions[b]))
+          return fail(XR_ERROR_VALIDATION_FAILURE, where, "a form's button is not finite");
+        page.buttons_m.push_back(world(form->buttonPositions[b]));
+      }
+      seen.form = std::move(page);
+    }
     s->poses->observe(seen);
     return XR_SUCCESS;
   });

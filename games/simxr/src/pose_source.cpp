@@ -1,5 +1,6 @@
 #include "pose_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <vector>
@@ -89,11 +90,17 @@ class BvhReplay final : public PoseSource {
 // target and corrects from the displayed hand, as in headless sessions. It answers a new
 // question kAnswerDelayS after it was asked; while buttons are shown it points its reaching
 // hand's aim ray at the chosen one from kPointLeadS before, and holds select for kPressS.
+// A questionnaire's item the same way: kFormReadS after the item appears it presses the
+// point its settings choose (Settings::questionnaire_answers), kFormGapS later confirm; on
+// the first item it changes its mind once (the next point up first, then its own), so an
+// answer changed before it is confirmed is exercised.
 class ScriptedPatient final : public PoseSource {
  public:
   static constexpr double kAnswerDelayS = 0.6;
   static constexpr double kPointLeadS = 0.3;
   static constexpr double kPressS = 0.25;
+  static constexpr double kFormReadS = 0.5;
+  static constexpr double kFormGapS = 0.35;
   static constexpr std::size_t kHistory = 256;  // ~2.8 s of 90 Hz frames
 
   static Result<std::unique_ptr<PoseSource>> make(const Settings& settings) {
@@ -117,6 +124,7 @@ class ScriptedPatient final : public PoseSource {
     DeviceSample s;
     s.devices = deriver_->derive(subject_->skeleton(), pose_);
     apply_answer(time_s, s);
+    apply_form(time_s, s);
     latest_s_ = std::max(latest_s_, time_s);
     history_.emplace_back(time_s, s);
     if (history_.size() > kHistory)
@@ -154,6 +162,7 @@ class ScriptedPatient final : public PoseSource {
     }
     if (question_ && question_->serial == scene.question_serial)
       question_->buttons = scene.question_active ? scene.buttons_m : std::nullopt;
+    observe_form(scene);
   }
 
   std::optional<PatientAnswer> answer() const override {
@@ -170,7 +179,65 @@ class ScriptedPatient final : public PoseSource {
     std::optional<std::array<glm::vec3, 2>> buttons;  // yes, no
   };
 
+  struct Form {
+    std::uint32_t serial = 0;
+    std::vector<glm::vec3> buttons;  // the points, then confirm
+    int selected = -1;
+    int wanted = 0;
+    bool change_of_mind = false;
+    double next_press_s = 0.0;
+    int pressing = -1;  // the button of the press under way
+  };
+
   explicit ScriptedPatient(const Settings& settings) : settings_(settings) {}
+
+  void observe_form(const PatientScene& scene) {
+    if (!scene.form || scene.form->buttons_m.size() < 2) {
+      form_.reset();
+      return;
+    }
+    if (!form_ || form_->serial != scene.form->serial) {
+      const int points = static_cast<int>(scene.form->buttons_m.size()) - 1;
+      const std::vector<int>& chosen = settings_.questionnaire_answers;
+      const int point = chosen.empty()
+                            ? (points - 1) / 2
+                            : chosen[static_cast<std::size_t>(forms_seen_) % chosen.size()];
+      Form f;
+      f.serial = scene.form->serial;
+      f.wanted = std::min(point, points - 1);
+      f.change_of_mind = forms_seen_ == 0 && points > 1;
+      f.next_press_s = scene.time_s + kFormReadS;
+      form_ = f;
+      ++forms_seen_;
+    }
+    form_->buttons = scene.form->buttons_m;
+    form_->selected = scene.form->selected;
+  }
+
+  // Points the reaching hand at the next button to press and presses select.
+  void apply_form(double time_s, DeviceSample& s) {
+    if (!form_ || time_s < form_->next_press_s - kPointLeadS)
+      return;
+    Form& f = *form_;
+    const int points = static_cast<int>(f.buttons.size()) - 1;
+    if (f.pressing < 0) {
+      f.pressing = f.change_of_mind         ? (f.wanted + 1) % points
+                   : f.selected == f.wanted ? points
+                                            : f.wanted;
+      f.change_of_mind = false;
+    }
+    const std::size_t hand = hand_ == task::Handedness::kLeft ? 0 : 1;
+    tracking::DevicePose& aim = s.devices.aim[hand];
+    const glm::vec3 to = f.buttons[static_cast<std::size_t>(f.pressing)] - aim.position_m;
+    if (glm::length(to) > 1e-4f)
+      aim.orientation = glm::rotation(glm::vec3(0.0f, 0.0f, -1.0f), glm::normalize(to));
+    s.select[hand] = time_s >= f.next_press_s;
+    if (time_s >= f.next_press_s + kPressS) {
+      s.select[hand] = false;  // released, so that the next press is a new one
+      f.pressing = -1;
+      f.next_press_s = time_s + kFormGapS;
+    }
+  }
 
   Status build(task::Handedness hand) {
     simulation::PatientProfile profile;
@@ -236,6 +303,8 @@ class ScriptedPatient final : public PoseSource {
   std::deque<std::pair<double, DeviceSample>> history_;
   double latest_s_ = 0.0;
   std::optional<Question> question_;
+  std::optional<Form> form_;
+  int forms_seen_ = 0;  // items of questionnaires seen, for the answer list
 };
 
 }  // namespace

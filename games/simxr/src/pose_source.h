@@ -2,15 +2,16 @@
 // Where the simulated headset's poses come from: a BVH recording replayed in a loop
 // (EGOREACH_SIMXR_MOTION), or a scripted seated patient (core's simulated patient on the
 // default humanoid) who reaches for the targets the application describes through
-// XR_EGOREACH_simulated_patient and answers the detection question. Both turn a body pose
-// into what a headset reports with core's derive_tracked_devices (with the trackers and hand
-// joints the settings ask for).
-// Units: seconds of the session clock, metres; frame: world = STAGE.
+// XR_EGOREACH_simulated_patient and answers the detection question and questionnaires. Both turn a
+// body pose into what a headset reports with core's derive_tracked_devices (with the trackers and
+// hand joints the settings ask for). Units: seconds of the session clock, metres; frame: world =
+// STAGE.
 
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -41,6 +42,14 @@ struct PatientScene {
   std::uint32_t question_serial = 0;
   float question_gain_db = 0.0f;
   std::optional<std::array<glm::vec3, 2>> buttons_m;  // yes, no
+  // A questionnaire's page: its item's serial, its buttons (the scale's points from the
+  // lowest, then confirm) and the point chosen (-1 for none).
+  struct Form {
+    std::uint32_t serial = 0;
+    std::vector<glm::vec3> buttons_m;
+    int selected = -1;
+  };
+  std::optional<Form> form;
 };
 
 struct PatientAnswer {

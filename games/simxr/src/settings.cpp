@@ -48,6 +48,26 @@ Result<std::optional<double>> real(const Environment& env, const char* name, dou
   return std::optional<double>(*value);
 }
 
+// "3,6,0": the points of a scale chosen item after item, each 0 to 15.
+Result<std::vector<int>> questionnaire_points(const char* text) {
+  constexpr const char* kName = "EGOREACH_SIMXR_QUESTIONNAIRE_ANSWERS";
+  const std::string_view value(text);
+  std::vector<int> points;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = value.find(',', start);
+    const std::string_view entry =
+        value.substr(start, comma == std::string_view::npos ? value.npos : comma - start);
+    const auto point = parse_number<int>(entry);
+    if (!point || *point < 0 || *point > 15 || points.size() >= 1000)
+      return bad(kName, value, "at most 1000 comma-separated points of a scale, each 0 to 15");
+    points.push_back(*point);
+    if (comma == std::string_view::npos)
+      return points;
+    start = comma + 1;
+  }
+}
+
 Result<AnswerPolicy> answer_policy(const char* text) {
   constexpr const char* kName = "EGOREACH_SIMXR_ANSWER";
   constexpr std::string_view kExpected =
@@ -173,6 +193,12 @@ Result<Settings> read_settings(const Environment& env) {
     if (!policy)
       return Error{policy.error()};
     s.answer = policy.value();
+  }
+  if (const char* text = env("EGOREACH_SIMXR_QUESTIONNAIRE_ANSWERS")) {
+    auto points = questionnaire_points(text);
+    if (!points)
+      return Error{points.error()};
+    s.questionnaire_answers = std::move(points).value();
   }
   if (const char* text = env("EGOREACH_SIMXR_HAND")) {
     const std::string_view hand(text);

@@ -37,8 +37,13 @@ struct Settings {
   std::optional<std::int64_t> lose_after_frames;  // EGOREACH_SIMXR_FAIL_AFTER_FRAMES
   std::optional<std::string> haptics_log;         // EGOREACH_SIMXR_HAPTICS_LOG
   AnswerPolicy answer;                            // EGOREACH_SIMXR_ANSWER
-  double refresh_hz = 90.0;                       // EGOREACH_SIMXR_REFRESH_HZ
-  std::uint32_t eye_width = 720;                  // EGOREACH_SIMXR_EYE_SIZE=WxH
+  // How the scripted patient answers a questionnaire's items: the point it chooses on item
+  // k (0-based, every item of every questionnaire in turn) is entry k modulo the list's
+  // length, counted from the scale's lowest point (0) and kept on the scale; empty: the
+  // middle point. EGOREACH_SIMXR_QUESTIONNAIRE_ANSWERS=3,6,0,... (each 0 to 15).
+  std::vector<int> questionnaire_answers;
+  double refresh_hz = 90.0;       // EGOREACH_SIMXR_REFRESH_HZ
+  std::uint32_t eye_width = 720;  // EGOREACH_SIMXR_EYE_SIZE=WxH
   std::uint32_t eye_height = 800;
   task::Handedness hand = task::Handedness::kRight;  // EGOREACH_SIMXR_HAND
   float patient_height_m = 1.70f;                    // EGOREACH_SIMXR_PATIENT_HEIGHT_M

@@ -1,6 +1,6 @@
 # Tests of the renderer (egoreach::render): what a frame draws, as data (label games), and
 # the drawing itself in an OpenGL context under Xvfb (label xr).
-foreach(unit bitmap_font camera panel avatar_geometry)
+foreach(unit bitmap_font camera panel questionnaire_panel avatar_geometry)
   egoreach_add_test(test_${unit} SOURCES test_${unit}.cpp LIBRARIES egoreach::render LABEL games)
 endforeach()
 find_package(PkgConfig REQUIRED)

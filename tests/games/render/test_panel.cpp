@@ -24,7 +24,7 @@ const char* kQuestion =
 
 Panel make_panel(int answers, glm::vec3 eye = {0.3f, 1.2f, 0.1f},
                  glm::vec3 look = {0.2f, -0.3f, 1.0f}) {
-  PanelContent content{"Question", kQuestion, {}};
+  PanelContent content{"Question", kQuestion, {}, {}, -1};
   for (int i = 0; i < answers; ++i)
     content.answers.push_back(std::to_string(i + 1));
   return Panel(content, place_panel_before(eye, look));

@@ -5,9 +5,12 @@
  * The patient reaches for each new target, corrects from what it sees, and answers the
  * question after a reaction time, both by pointing the reaching hand's aim pose at the chosen
  * button and pressing select (when the buttons are given) and through
- * xrGetSimulatedPatientAnswerEGOREACH. An application uses it only when
- * xrEnumerateInstanceExtensionProperties lists it (a real runtime never does) and it was
- * enabled in xrCreateInstance; the functions are fetched with xrGetInstanceProcAddr.
+ * xrGetSimulatedPatientAnswerEGOREACH. A questionnaire's page (version 2) is described by an
+ * XrSimulatedPatientFormEGOREACH chained to the scene; the patient answers it by pointing and
+ * selecting too (the runtime's questionnaire answer policy, EGOREACH_SIMXR_QUESTIONNAIRE_ANSWERS).
+ * An application uses it only when xrEnumerateInstanceExtensionProperties lists it (a real runtime
+ * never does) and it was enabled in xrCreateInstance; the functions are fetched with
+ * xrGetInstanceProcAddr.
  *
  * C, OpenXR style. Units: metres, seconds (XrTime in nanoseconds), dB. Positions are in the
  * space given, located at the time given. */
@@ -21,12 +24,14 @@ extern "C" {
 #endif
 
 #define XR_EGOREACH_simulated_patient 1
-#define XR_EGOREACH_simulated_patient_SPEC_VERSION 1
+#define XR_EGOREACH_simulated_patient_SPEC_VERSION 2
 #define XR_EGOREACH_SIMULATED_PATIENT_EXTENSION_NAME "XR_EGOREACH_simulated_patient"
 
 /* Structure types of an extension number far above the registered ones (9901). */
 #define XR_TYPE_SIMULATED_PATIENT_SCENE_EGOREACH ((XrStructureType)1009900000)
 #define XR_TYPE_SIMULATED_PATIENT_ANSWER_STATE_EGOREACH ((XrStructureType)1009900001)
+#define XR_TYPE_SIMULATED_PATIENT_FORM_EGOREACH ((XrStructureType)1009900002)
+#define XR_SIMULATED_PATIENT_MAX_FORM_BUTTONS_EGOREACH 16
 
 /* The answer to "Did the movements you saw exactly correspond to the movements you
  * performed?": YES = nothing noticed, NO = the distortion was noticed. */
@@ -64,6 +69,17 @@ typedef struct XrSimulatedPatientSceneEGOREACH {
   XrVector3f noButtonPosition;
 } XrSimulatedPatientSceneEGOREACH;
 
+/* A questionnaire's page shown this frame, chained to XrSimulatedPatientSceneEGOREACH::next:
+ * its buttons are the item's response points from the lowest, then the confirm button. */
+typedef struct XrSimulatedPatientFormEGOREACH {
+  XrStructureType type; /* XR_TYPE_SIMULATED_PATIENT_FORM_EGOREACH */
+  const void* XR_MAY_ALIAS next;
+  uint32_t formSerial;  /* changes with each new item */
+  uint32_t buttonCount; /* 2..XR_SIMULATED_PATIENT_MAX_FORM_BUTTONS_EGOREACH */
+  XrVector3f buttonPositions[XR_SIMULATED_PATIENT_MAX_FORM_BUTTONS_EGOREACH];
+  int32_t selectedButton; /* the point chosen and not yet confirmed, -1 for none */
+} XrSimulatedPatientFormEGOREACH;
+
 /* The patient's answer to the latest question. */
 typedef struct XrSimulatedPatientAnswerStateEGOREACH {
   XrStructureType type; /* XR_TYPE_SIMULATED_PATIENT_ANSWER_STATE_EGOREACH */
@@ -73,8 +89,9 @@ typedef struct XrSimulatedPatientAnswerStateEGOREACH {
 } XrSimulatedPatientAnswerStateEGOREACH;
 
 /* Errors: XR_ERROR_HANDLE_INVALID (session, space), XR_ERROR_VALIDATION_FAILURE (structure
- * type, a non-finite value, a negative radius), XR_ERROR_TIME_INVALID (time <= 0),
- * XR_ERROR_PATH_INVALID / XR_ERROR_PATH_UNSUPPORTED (reachingHand), XR_ERROR_SESSION_LOST. */
+ * type, a non-finite value, a negative radius, a form's button count or selection off range),
+ * XR_ERROR_TIME_INVALID (time <= 0), XR_ERROR_PATH_INVALID / XR_ERROR_PATH_UNSUPPORTED
+ * (reachingHand), XR_ERROR_SESSION_LOST. */
 typedef XrResult(XRAPI_PTR* PFN_xrSetSimulatedPatientSceneEGOREACH)(
     XrSession session, const XrSimulatedPatientSceneEGOREACH* scene);
 /* Errors: XR_ERROR_HANDLE_INVALID, XR_ERROR_VALIDATION_FAILURE, XR_ERROR_SESSION_LOST. */
