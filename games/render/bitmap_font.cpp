@@ -112,6 +112,59 @@ char printable(char c) {
   return c >= ' ' && c <= '~' ? c : '?';
 }
 
+std::string to_font_text(std::string_view utf8) {
+  // U+00C0 to U+00FF.
+  static constexpr const char* kLatin1[64] = {
+      "A", "A", "A", "A", "A", "A", "AE", "C", "E", "E", "E", "E", "I", "I", "I",  "I",
+      "D", "N", "O", "O", "O", "O", "O",  "x", "O", "U", "U", "U", "U", "Y", "Th", "ss",
+      "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i",  "i",
+      "d", "n", "o", "o", "o", "o", "o",  "/", "o", "u", "u", "u", "u", "y", "th", "y"};
+  std::string out;
+  out.reserve(utf8.size());
+  std::size_t i = 0;
+  while (i < utf8.size()) {
+    const auto byte = static_cast<unsigned char>(utf8[i]);
+    if (byte < 0x80) {
+      out += printable(static_cast<char>(byte));
+      ++i;
+      continue;
+    }
+    const std::size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 1;
+    char32_t code = length == 4 ? byte & 0x07u : length == 3 ? byte & 0x0Fu : byte & 0x1Fu;
+    bool valid = length > 1 && i + length <= utf8.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(utf8[i + k]);
+      valid = (next & 0xC0u) == 0x80u;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if (!valid) {
+      out += '?';
+      ++i;
+      continue;
+    }
+    i += length;
+    if (code >= 0xC0 && code <= 0xFF)
+      out += kLatin1[code - 0xC0];
+    else if (code == 0x152)
+      out += "OE";
+    else if (code == 0x153)
+      out += "oe";
+    else if (code == 0xA0)
+      out += ' ';
+    else if (code == 0x2018 || code == 0x2019)
+      out += '\'';
+    else if (code == 0x201C || code == 0x201D || code == 0xAB || code == 0xBB)
+      out += '"';
+    else if (code == 0x2013 || code == 0x2014)
+      out += '-';
+    else if (code == 0x2026)
+      out += "...";
+    else
+      out += '?';
+  }
+  return out;
+}
+
 bool glyph_pixel(char c, int x, int y) {
   if (x < 0 || x >= kGlyphWidth || y < 0 || y >= kGlyphHeight)
     return false;

@@ -30,6 +30,13 @@ bool glyph_pixel(char c, int x, int y);
 // ((c - 32) % kAtlasColumns, (c - 32) / kAtlasColumns).
 std::vector<std::uint8_t> font_atlas();
 
+// UTF-8 text as the font can draw it: the accented letters of the Latin-1 range as their
+// base letters (e for é, ss for ß, ae for æ; oe for œ), typographic quotes, dashes, the
+// ellipsis and the no-break space as their ASCII forms, and any other character (or a
+// malformed byte) as one '?', so that an imported French, German or Italian wording reads
+// and wraps by its characters, not its bytes.
+std::string to_font_text(std::string_view utf8);
+
 // `text` broken into lines of at most max_chars characters, at spaces where it can (a word
 // longer than a line is cut). Precondition: max_chars > 0.
 std::vector<std::string> wrap_text(std::string_view text, int max_chars);

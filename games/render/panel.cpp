@@ -39,6 +39,12 @@ PanelPlacement place_panel_before(glm::vec3 eye_world_m, glm::vec3 view_directio
 
 Panel::Panel(PanelContent content, const PanelPlacement& placement)
     : content_(std::move(content)), placement_(placement) {
+  content_.title = to_font_text(content_.title);
+  content_.text = to_font_text(content_.text);
+  for (std::string& note : content_.notes)
+    note = to_font_text(note);
+  for (std::string& answer : content_.answers)
+    answer = to_font_text(answer);
   const float inner_m = placement_.width_m - 2.0f * kMarginM;
   assert(inner_m > cell_width(kTitleCellM));
   const int chars = std::max(1, static_cast<int>(inner_m / cell_width(kTextCellM)));

@@ -68,6 +68,7 @@ class Panel {
   // Precondition: placement.width_m leaves room for a letter beside the margins.
   Panel(PanelContent content, const PanelPlacement& placement);
 
+  // As drawn: every text through to_font_text.
   const PanelContent& content() const { return content_; }
   const PanelPlacement& placement() const { return placement_; }
   float width_m() const { return placement_.width_m; }

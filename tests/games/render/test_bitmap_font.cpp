@@ -1,6 +1,9 @@
 // The panel's built-in font: every printable ASCII character has a glyph of its own (none
 // blank but the space, no two alike), the atlas holds exactly those pixels with a clear
-// column and row of spacing around each, anything else shows as '?'; and text wraps into
+// column and row of spacing around each, anything else shows as '?'; UTF-8 text (an imported
+// translation) is drawn with accented letters as their base letters (against Unicode's own
+// decomposition), typographic punctuation as ASCII and one '?' per other character or
+// malformed byte; and text wraps into
 // lines that fit, keep every word in order, break at spaces and cut only words longer than
 // a line, greedily (a line ends only when the next word would not fit).
 #include <QtTest>
@@ -41,6 +44,7 @@ class TestBitmapFont : public QObject {
   void every_printable_character_has_its_own_glyph();
   void the_atlas_holds_the_glyphs_with_spacing();
   void other_characters_show_as_a_question_mark();
+  void utf8_text_reads_in_the_font();
   void wrapping_examples();
   void wrapping_keeps_every_word_and_fits_every_line();
 };
@@ -96,6 +100,35 @@ void TestBitmapFont::other_characters_show_as_a_question_mark() {
     QCOMPARE(printable(c), '?');
   for (int c = ' '; c <= '~'; ++c)
     QCOMPARE(printable(static_cast<char>(c)), static_cast<char>(c));
+}
+
+void TestBitmapFont::utf8_text_reads_in_the_font() {
+  QCOMPARE(to_font_text("Le corps virtuel \xC3\xA9tait \xC3\xA0 moi"),
+           std::string("Le corps virtuel etait a moi"));
+  QCOMPARE(to_font_text("Gr\xC3\xB6\xC3\x9F"
+                        "e, perch\xC3\xA9, \xC5\x93uvre"),
+           std::string("Grosse, perche, oeuvre"));
+  QCOMPARE(to_font_text("l\xE2\x80\x99"
+                        "avatar \xC2\xAB"
+                        "oui\xC2\xBB \xE2\x80\x94 fin\xE2\x80\xA6"),
+           std::string("l'avatar \"oui\" - fin..."));
+  // One '?' per character the font lacks (the euro sign, an emoji), per malformed byte.
+  QCOMPARE(to_font_text("5 \xE2\x82\xAC \xF0\x9F\x98\x80!"), std::string("5 ? ?!"));
+  QCOMPARE(to_font_text("a\x80"
+                        "b\xC3"),
+           std::string("a?b?"));
+  QCOMPARE(to_font_text("tab\there"), std::string("tab?here"));
+  // Every letter of U+00C0..U+00FF that Unicode decomposes reads as its base letter.
+  for (char16_t code = 0xC0; code <= 0xFF; ++code) {
+    const QString letter(QChar(static_cast<ushort>(code)));
+    const std::string drawn = to_font_text(letter.toUtf8().toStdString());
+    QVERIFY(!drawn.empty());
+    for (char c : drawn)
+      QVERIFY(c >= ' ' && c <= '~' && c != '?');
+    const QString decomposed = letter.normalized(QString::NormalizationForm_D);
+    if (decomposed.size() > 1)
+      QCOMPARE(drawn, std::string(1, decomposed.at(0).toLatin1()));
+  }
 }
 
 void TestBitmapFont::wrapping_examples() {

@@ -112,7 +112,6 @@ class TestQuestionnairePanel : public QObject {
   Q_OBJECT
  private slots:
   void every_item_of_every_instrument_fits();
-  void wrapping_keeps_every_word();
   void a_form_stays_in_place_and_shows_the_chosen_point();
 };
 
@@ -154,32 +153,6 @@ void TestQuestionnairePanel::every_item_of_every_instrument_fits() {
   QVERIFY(pages >= 4 * (12 + 16 + 10 + 23));
   QVERIFY(texts > 0);
   QVERIFY(longest > 60);  // the long items did wrap
-}
-
-void TestQuestionnairePanel::wrapping_keeps_every_word() {
-  // Every line within its length, none empty, and the lines hold the text's letters in
-  // order (a word longer than a line is cut, spaces go at the breaks).
-  const auto letters = [](const std::string& text) {
-    std::string out;
-    for (char ch : text)
-      if (ch != ' ')
-        out += ch;
-    return out;
-  };
-  const instruments::Catalogue c = catalogue();
-  for (const instruments::Instrument& instrument : c.all()) {
-    for (const instruments::Item& item : instrument.items) {
-      const std::string text = instrument.text("en", item.id);
-      for (int chars = 1; chars <= 60; ++chars) {
-        std::string joined;
-        for (const std::string& line : wrap_text(text, chars)) {
-          QVERIFY(!line.empty() && static_cast<int>(line.size()) <= chars);
-          joined += line;
-        }
-        QCOMPARE(letters(joined), letters(text));
-      }
-    }
-  }
 }
 
 void TestQuestionnairePanel::a_form_stays_in_place_and_shows_the_chosen_point() {
