@@ -51,7 +51,7 @@ struct Run {
 // renderer keeps its frames paced.
 constexpr const char* kEyeSize = "240x264";
 // Frames after which the runtime ends a one-trial session during its questionnaire.
-constexpr int kCutAfterFrames = 700;
+constexpr int kCutAfterFrames = 400;
 
 // One eye image the simulated runtime dumped and where a world point projects in it.
 struct EyeImage {
@@ -763,8 +763,9 @@ void TestPlayModes::questionnaire_cut_short_stores_nothing() {
   SKIP_WITHOUT_RUNTIME();
   QProcessEnvironment env = simulated_runtime();
   // The runtime asks the application to exit (the headset taken off) after the trial and
-  // during the questionnaire: the trial takes its scripted patient about 2 s (of 90 Hz
-  // frames), the twelve items about 12 s more.
+  // during the questionnaire: the trial takes its scripted patient about 2 s, the twelve
+  // items about 12 s more; 400 frames are 4.4 s, and stay inside the questionnaire when a
+  // loaded machine makes the runtime skip up to two frames in three.
   env.insert(QStringLiteral("EGOREACH_SIMXR_FRAMES"), QStringLiteral("%1").arg(kCutAfterFrames));
   const std::size_t responses_before = responses().size();
   const Run r = play(session_args(QStringLiteral("reaching"), 1, 4) +
