@@ -14,6 +14,7 @@ add_library(egoreach_session STATIC
   session/progress_lines.cpp
   session/stoppable_clock.cpp
   cli/json_writer.cpp
+  cli/grip_offset_json.cpp
 )
 add_library(egoreach::session ALIAS egoreach_session)
 target_include_directories(egoreach_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "glx_binding_of_window.h"
+#include "session/progress_lines.h"
+#include "xr/headset_calibration_phase.h"
 
 namespace egoreach::play {
 namespace {
@@ -56,13 +58,51 @@ Status HeadsetMode::prepare(const session::SessionPlan& plan) {
     return Error{session.error()};
   session_ = std::move(session).value();
   std::fprintf(stderr, "egoreach-play: %s\n", session_->description().c_str());
-  auto input = xr::HeadsetInput::create(*session_, panel_, plan.height_m, plan.profile.handedness);
-  if (!input)
-    return Error{input.error()};
-  input_ = std::move(input).value();
+  if (Status calibrated = calibrate(plan); !calibrated) {
+    session_->exit();
+    return Error{calibrated.error() + "; nothing was written"};
+  }
   clock_ = std::make_unique<xr::HeadsetClock>(*session_);
   presenter_ = std::make_unique<xr::HeadsetPresenter>(*session_, *input_, panel_, renderer_.get(),
                                                       spectator_.get());
+  return {};
+}
+
+Status HeadsetMode::calibrate(const session::SessionPlan& plan) {
+  xr::CalibrationPhaseOptions phase;
+  phase.hand = plan.profile.handedness;
+  phase.renderer = renderer_.get();
+  phase.spectator = spectator_.get();
+  phase.stop = stop_;
+  auto outcome = xr::run_headset_calibration(*session_, phase);
+  if (!outcome) {
+    if (planned_session_)
+      session::print_calibration_failed_line(stdout, *planned_session_, outcome.error());
+    return Error{outcome.error()};
+  }
+  const tracking::HeadsetCalibration& c = outcome.value().calibration;
+  const tracking::BodyProportions& p = c.proportions;
+  std::fprintf(stderr,
+               "egoreach-play: calibrated in %d attempt(s): stature %.3f m, eyes %.3f m above "
+               "the floor, shoulders %.3f m apart, upper arm %.3f m, forearm %.3f m\n",
+               outcome.value().attempts, double(p.stature_m), double(p.eye_height_m),
+               double(p.shoulder_width_m), double(p.upper_arm_m), double(p.forearm_m));
+  for (const int side : {tracking::kLeft, tracking::kRight}) {
+    const tracking::GripOffset& g = c.grips[side];
+    std::fprintf(stderr,
+                 "egoreach-play: calibration, %s grip: wrist_in_grip_m %.5f %.5f %.5f distal "
+                 "%.5f %.5f %.5f radial %.5f %.5f %.5f palmar %.5f %.5f %.5f\n",
+                 side == tracking::kLeft ? "left" : "right", double(g.wrist_in_grip_m.x),
+                 double(g.wrist_in_grip_m.y), double(g.wrist_in_grip_m.z), double(g.distal.x),
+                 double(g.distal.y), double(g.distal.z), double(g.radial.x), double(g.radial.y),
+                 double(g.radial.z), double(g.palmar.x), double(g.palmar.y), double(g.palmar.z));
+  }
+  if (planned_session_)
+    session::print_calibration_line(stdout, *planned_session_, outcome.value().attempts, c);
+  auto input = xr::HeadsetInput::create(*session_, panel_, c, plan.profile.handedness);
+  if (!input)
+    return Error{input.error()};
+  input_ = std::move(input).value();
   return {};
 }
 

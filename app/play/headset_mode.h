@@ -3,10 +3,20 @@
 // display, the eyes are rendered in the OpenGL context of the therapist's spectator window
 // (games/desktop: the same frame from a third-person view); without one, the session runs
 // headless (XR_MND_headless, when the runtime offers it): tracked and timed, nothing shown.
+// Before the session exists in the database, the in-headset calibration runs in its own frame
+// loop (games/xr/headset_calibration_phase.h): it measures the patient now, so its skeleton,
+// body and grip mounts replace the patient record's height and body dimensions for this
+// session (the record is not changed). Its outcome goes to standard error ("egoreach-play:
+// calibrated ..." and one "calibration, <hand> grip:" line per hand) and, for a planned
+// session, as a progress line (session/progress_lines.h). A calibration that fails (every
+// attempt), is stopped or loses the runtime ends the headset's session and fails prepare():
+// nothing is written, a planned session stays planned.
 // The patient's input comes from the located devices (games/xr/headset_input.h); the
 // session ends the OpenXR way once the game is over. A runtime that ends or loses the session
 // before then interrupts it: its committed trials are kept.
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,7 +37,11 @@ class HeadsetMode final : public session::PlayMode {
  public:
   // `with_window`: a QGuiApplication on an X11 display exists, so the spectator window opens
   // and the eyes are rendered; otherwise the session is headless.
-  explicit HeadsetMode(bool with_window) : with_window_(with_window) {}
+  // `stop`: a stop request, read during the calibration (may be null); `planned_session`:
+  // the planned session's id, for the calibration's progress line (none: no line).
+  HeadsetMode(bool with_window, const std::atomic<bool>* stop,
+              std::optional<std::int64_t> planned_session)
+      : with_window_(with_window), stop_(stop), planned_session_(planned_session) {}
   ~HeadsetMode() override;
 
   Status prepare(const session::SessionPlan& plan) override;
@@ -39,7 +53,11 @@ class HeadsetMode final : public session::PlayMode {
   void finish() override;
 
  private:
+  Status calibrate(const session::SessionPlan& plan);
+
   bool with_window_;
+  const std::atomic<bool>* stop_;
+  std::optional<std::int64_t> planned_session_;
   std::unique_ptr<desktop::DesktopWindow> window_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<desktop::SpectatorWindow> spectator_;

@@ -10,8 +10,10 @@
 // --session ID plays the session the dashboard planned (its trials and gain; JSON progress
 // lines, session/progress_lines.h). SIGTERM or SIGINT stops the session at the next frame:
 // the trial under way is dropped, the committed ones kept, the session ends 'stopped'.
-// Exit status: 0 completed, 1 an error (refused, or the session aborted or interrupted),
-// 2 a usage error, 3 stopped on request.
+// --xr first runs the in-headset calibration (play/headset_mode.h); one that fails writes
+// nothing and exits 1.
+// Exit status: 0 completed, 1 an error (refused, a failed calibration, or the session aborted
+// or interrupted), 2 a usage error, 3 stopped on request.
 
 #include <atomic>
 #include <csignal>
@@ -154,11 +156,11 @@ int main(int argc, char** argv) {
     play::DesktopMode mode(options.motion_bvh);
     result = session::run_session(database.value(), who, options, mode);
   } else {
-    play::HeadsetMode mode(x11);
+    play::HeadsetMode mode(x11, &stop_requested, options.session_id);
     result = session::run_session(database.value(), who, options, mode);
   }
-  if (!result)
-    return fail(result.error());
+  if (!result)  // stopped before the session existed (during the headset's calibration): 3
+    return fail(result.error(), stop_requested.load() ? kExitStopped : 1);
   session::print_session_summary(stdout, result.value());
   return result.value().stopped ? kExitStopped : 0;
 }

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/grip_offset_json.h"
 #include "cli/json_writer.h"
 
 namespace egoreach::session {
@@ -81,6 +82,39 @@ void print_end_line(std::FILE* out, std::int64_t session_id, std::string_view st
       .field("session", id_number(session_id))
       .field("status", status)
       .field("committed", committed)
+      .end_object();
+  put(out, line);
+}
+
+void print_calibration_line(std::FILE* out, std::int64_t session_id, int attempts,
+                            const tracking::HeadsetCalibration& calibration) {
+  const tracking::BodyProportions& p = calibration.proportions;
+  cli::JsonWriter line;
+  line.begin_object()
+      .field("event", "calibration")
+      .field("session", id_number(session_id))
+      .field("status", "calibrated")
+      .field("attempts", attempts)
+      .field("eye_height_m", static_cast<double>(p.eye_height_m))
+      .field("stature_m", static_cast<double>(p.stature_m))
+      .field("shoulder_width_m", static_cast<double>(p.shoulder_width_m))
+      .field("upper_arm_m", static_cast<double>(p.upper_arm_m))
+      .field("forearm_m", static_cast<double>(p.forearm_m))
+      .begin_object("grips");
+  cli::write_grip_offset(line, "left", calibration.grips[tracking::kLeft]);
+  cli::write_grip_offset(line, "right", calibration.grips[tracking::kRight]);
+  line.end_object().end_object();
+  put(out, line);
+}
+
+void print_calibration_failed_line(std::FILE* out, std::int64_t session_id,
+                                   std::string_view reason) {
+  cli::JsonWriter line;
+  line.begin_object()
+      .field("event", "calibration")
+      .field("session", id_number(session_id))
+      .field("status", "failed")
+      .field("reason", reason)
       .end_object();
   put(out, line);
 }

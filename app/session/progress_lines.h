@@ -11,6 +11,13 @@
 //    "path_length_ratio": R, "sparc": Q]}            when trial K has committed
 //   {"event": "end", "session": ID, "status": S, "committed": C}
 //                                                      when the session has ended
+//   {"event": "calibration", "session": ID, "status": "calibrated", "attempts": A,
+//    "eye_height_m": E, "stature_m": H, "shoulder_width_m": W, "upper_arm_m": U,
+//    "forearm_m": F, "grips": {"left": {"wrist_in_grip_m": {"x": X, "y": Y, "z": Z},
+//    "distal": {..}, "radial": {..}, "palmar": {..}}, "right": {..}}}
+//   {"event": "calibration", "session": ID, "status": "failed", "reason": R}
+//                                                      --xr: the in-headset calibration's
+//                                                      outcome, before the session line
 // K is 1-based; C counts the trials committed so far; a metric that could not be measured
 // is left out. Positions are metres in the world frame; gains dB. Any other line (the
 // summary at the end) is not JSON.
@@ -20,6 +27,7 @@
 #include <string_view>
 
 #include "egoreach/core/calibration/gain_policy.h"
+#include "egoreach/core/tracking/headset_calibration.h"
 #include "egoreach/db/trials.h"
 #include "framework/scene.h"
 
@@ -30,6 +38,11 @@ void print_session_line(std::FILE* out, std::int64_t session_id, std::string_vie
 void print_target_line(std::FILE* out, std::int64_t session_id, int trial,
                        const games::SceneTarget& target);
 void print_trial_line(std::FILE* out, int trials, int committed, const db::TrialRecord& trial);
+// The grips' offsets are in each grip's frame (tracking/grip_offset.h).
+void print_calibration_line(std::FILE* out, std::int64_t session_id, int attempts,
+                            const tracking::HeadsetCalibration& calibration);
+void print_calibration_failed_line(std::FILE* out, std::int64_t session_id,
+                                   std::string_view reason);
 void print_end_line(std::FILE* out, std::int64_t session_id, std::string_view status,
                     int committed);
 

@@ -6,6 +6,7 @@ pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_library(egoreach_xr STATIC
+  headset_calibration_phase.cpp
   headset_input.cpp
   headset_presenter.cpp
   headset_session.cpp

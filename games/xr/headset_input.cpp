@@ -38,6 +38,25 @@ Result<std::unique_ptr<HeadsetInput>> HeadsetInput::create(HeadsetSession& sessi
   return in;
 }
 
+Result<std::unique_ptr<HeadsetInput>> HeadsetInput::create(
+    HeadsetSession& session, const render::QuestionPanel& panel,
+    const tracking::HeadsetCalibration& calibration, task::Handedness hand) {
+  std::unique_ptr<HeadsetInput> in(new HeadsetInput(
+      session, panel, hand == task::Handedness::kLeft ? tracking::kLeft : tracking::kRight));
+  in->skeleton_ = calibration.skeleton;
+  in->seated_ = calibration.calibration_pose;
+  in->body_ = calibration.body;
+  in->mounts_ = calibration.mounts;
+  in->calibration_pose_ = calibration.calibration_pose;
+  // Seated already, where the calibration saw the patient.
+  auto solver =
+      tracking::UpperBodySolver::create(in->skeleton_, in->calibration_pose_, in->mounts_);
+  if (!solver)
+    return Error{"headset: " + solver.error()};
+  in->solver_.emplace(std::move(solver).value());
+  return in;
+}
+
 Status HeadsetInput::seat_patient(const tracking::DevicePose& head) {
   // Where the seated pose at the origin has its eyes and which way it faces (+Z).
   std::vector<RigidTransform> global(static_cast<std::size_t>(skeleton_.joint_count()));
@@ -92,13 +111,13 @@ void HeadsetInput::pose_at(double, Pose& pose) {
     if (Status seated = seat_patient(devices_.head); !seated)
       devices_.head.valid = false;  // cannot happen for the default humanoid
   }
-  valid_ = solver_.has_value() && devices_.head.valid &&
-           devices_.grip[static_cast<std::size_t>(hand_)].valid;
   if (!solver_) {
+    valid_ = false;
     pose = calibration_pose_;  // before the headset sees the head: the seated pose
     return;
   }
-  (void)solver_->solve(devices_, pose);
+  const tracking::UpperBodyReport& report = solver_->solve(devices_, pose);
+  valid_ = devices_.head.valid && report.wrist_tracked[static_cast<std::size_t>(hand_)];
 }
 
 bool HeadsetInput::tracking_valid(double) const {

@@ -1,9 +1,12 @@
 #pragma once
 // The patient in the headset as the session's input. Each frame, every device the headset
 // tracks, located at the frame's predicted display time, becomes the patient's pose through
-// core's upper-body solver (tracking/upper_body_solver.h) on the patient's skeleton: the
-// default humanoid at the patient's height, seated where the headset first sees the head
-// (the seated pose turned and moved so that its eyes meet the headset's). The detection
+// core's upper-body solver (tracking/upper_body_solver.h) on the patient's skeleton: the one
+// the in-headset calibration built (its proportions, seated where it was made, the grips
+// mounted as measured: tracking/headset_calibration.h), or, uncalibrated, the default
+// humanoid at the patient's height, seated where the headset first sees the head (the seated
+// pose turned and moved so that its eyes meet the headset's). The playing hand is tracked
+// when its wrist is: from its controller's grip, or from hand tracking without one. The detection
 // question is answered by pointing a controller's aim ray at the panel's Yes or No and
 // pressing select. On the simulated runtime its scripted patient is told, every frame, the
 // scene it sees (XR_EGOREACH_simulated_patient).
@@ -14,6 +17,7 @@
 
 #include "egoreach/core/body/body_model.h"
 #include "egoreach/core/task/thesis_targets.h"
+#include "egoreach/core/tracking/headset_calibration.h"
 #include "egoreach/core/tracking/headset_model.h"
 #include "egoreach/core/tracking/upper_body_solver.h"
 #include "framework/input_source.h"
@@ -28,6 +32,11 @@ class HeadsetInput final : public games::InputSource {
   static Result<std::unique_ptr<HeadsetInput>> create(HeadsetSession& session,
                                                       const render::QuestionPanel& panel,
                                                       float height_m, task::Handedness hand);
+  // On the calibrated skeleton, body and mounts (which should include every tracker and the
+  // hand joints, for whichever the runtime reports).
+  static Result<std::unique_ptr<HeadsetInput>> create(
+      HeadsetSession& session, const render::QuestionPanel& panel,
+      const tracking::HeadsetCalibration& calibration, task::Handedness hand);
 
   const Skeleton& skeleton() const override { return skeleton_; }
   const BodyModel& body() const { return body_; }

@@ -8,7 +8,10 @@
 // position, in the swapchain format the client prefers among those the runtime lists: the
 // palette's sRGB bytes in an sRGB image, linear values otherwise, never encoded twice; a
 // runtime that fails mid-session leaves the committed trials and the session marked
-// interrupted.
+// interrupted. Every --xr session starts with the in-headset calibration, which the scripted
+// patient performs: controllers held off the default are measured as held (and the session
+// then plays), a patient who never holds still fails it with nothing written, and a patient
+// tracked by hand tracking alone is calibrated and plays.
 #include <QtTest>
 
 #include <QImage>
@@ -21,11 +24,13 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "egoreach/core/tracking/grip_offset.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/sessions.h"
 #include "egoreach/db/trials.h"
@@ -43,6 +48,35 @@ struct Run {
 // The eyes the simulated runtime renders for these tests: small, so that a software
 // renderer keeps its frames paced.
 constexpr const char* kEyeSize = "240x264";
+
+// The in-headset calibration's frames before the session plays: six postures of 4 s at the
+// simulated runtime's 90 Hz (tracking/calibration_sequence.h).
+constexpr int kCalibrationFrames = 6 * 4 * 90;
+
+// The number n of a dumped record frame-<n>.json (frames submitted so far).
+int dumped_frame(const QString& name) {
+  return name.mid(6, name.indexOf(QLatin1Char('.')) - 6).toInt();
+}
+
+// The grip offset a "calibration, <hand> grip:" line of egoreach-play's standard error
+// reports, or none.
+std::optional<tracking::GripOffset> reported_grip(const QString& err, const QString& hand) {
+  static const QString kNumber = QStringLiteral(R"((-?\d+\.\d+))");
+  QString pattern = QStringLiteral("calibration, %1 grip: wrist_in_grip_m").arg(hand);
+  for (const char* field : {"", " distal", " radial", " palmar"}) {
+    pattern += QString::fromLatin1(field);
+    for (int i = 0; i < 3; ++i)
+      pattern += QStringLiteral(" ") + kNumber;
+  }
+  const QRegularExpressionMatch m = QRegularExpression(pattern).match(err);
+  if (!m.hasMatch())
+    return std::nullopt;
+  const auto vec = [&](int first) {
+    return glm::vec3(m.captured(first).toFloat(), m.captured(first + 1).toFloat(),
+                     m.captured(first + 2).toFloat());
+  };
+  return tracking::GripOffset{vec(1), vec(4), vec(7), vec(10)};
+}
 
 // One eye image the simulated runtime dumped and where a world point projects in it.
 struct EyeImage {
@@ -144,12 +178,21 @@ class TestPlayModes : public QObject {
   void eye_images_are_encoded_for_the_chosen_format_data();
   void eye_images_are_encoded_for_the_chosen_format();
   void failing_runtime_interrupts_the_session();
+  void calibration_measures_how_the_controllers_are_held_data();
+  void calibration_measures_how_the_controllers_are_held();
+  void restless_patient_fails_the_calibration_and_writes_nothing();
+  void hand_tracking_alone_is_calibrated_and_plays();
 
  private:
   static Run play(const QStringList& args, const QProcessEnvironment& env, int timeout_ms = 180000);
   QStringList session_args(const QString& game, int trials, int seed = 3) const;
   QProcessEnvironment simulated_runtime(const QString& validation_file = {}) const;
+  // The same without a display: a headless session, nothing rendered (the calibration's
+  // measurements need no pixels, and its frames then cost little).
+  QProcessEnvironment headless_runtime() const;
   std::vector<db::Session> sessions() const;
+  // The latest session completed with `trials` trials, each a success with its metrics.
+  void verify_reached_with_metrics(int trials) const;
   std::string db_path() const {
     return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
   }
@@ -189,11 +232,20 @@ QProcessEnvironment TestPlayModes::simulated_runtime(const QString& validation_f
   env.insert(QStringLiteral("XR_RUNTIME_JSON"), QStringLiteral(EGOREACH_XR_RUNTIME_MANIFEST));
 #endif
   env.insert(QStringLiteral("EGOREACH_SIMXR_EYE_SIZE"), QString::fromLatin1(kEyeSize));
+  // Frames as fast as the game takes them, on the runtime's virtual clock: the calibration's
+  // 24 s take a fraction of that.
+  env.insert(QStringLiteral("EGOREACH_SIMXR_PACING"), QStringLiteral("free"));
   if (!validation_file.isEmpty()) {
     env.insert(QStringLiteral("XR_ENABLE_API_LAYERS"),
                QStringLiteral("XR_APILAYER_LUNARG_core_validation"));
     env.insert(QStringLiteral("XR_CORE_VALIDATION_FILE_NAME"), validation_file);
   }
+  return env;
+}
+
+QProcessEnvironment TestPlayModes::headless_runtime() const {
+  QProcessEnvironment env = simulated_runtime();
+  env.remove(QStringLiteral("DISPLAY"));
   return env;
 }
 
@@ -425,8 +477,11 @@ void TestPlayModes::eye_images_show_the_target_and_the_reaching_hand() {
   };
   int frames_with_target = 0, frames_held = 0;
   const std::vector<std::pair<QString, QByteArray>> records = dumped_records(dump.path());
-  QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
+  QVERIFY2(records.size() > kCalibrationFrames / 3 + 20,
+           qPrintable(QString::number(records.size())));
   for (const auto& [name, record] : records) {
+    if (dumped_frame(name) <= kCalibrationFrames)
+      continue;  // the calibration's panel
     const std::vector<EyeImage> eyes = dumped_eyes(dump.path(), record, target);
     QCOMPARE(eyes.size(), std::size_t{2});
     std::array<std::optional<QPointF>, 2> found;
@@ -553,8 +608,11 @@ void TestPlayModes::eye_images_are_encoded_for_the_chosen_format() {
   };
   int matched = 0, seen = 0;
   const std::vector<std::pair<QString, QByteArray>> records = dumped_records(dump.path());
-  QVERIFY2(records.size() > 20, qPrintable(QString::number(records.size())));
+  QVERIFY2(records.size() > kCalibrationFrames / 3 + 20,
+           qPrintable(QString::number(records.size())));
   for (const auto& [name, record] : records) {
+    if (dumped_frame(name) <= kCalibrationFrames)
+      continue;  // the calibration's panel
     for (const EyeImage& eye : dumped_eyes(dump.path(), record, target)) {
       QVERIFY(!eye.image.isNull() && eye.in_front);
       const QPoint at = eye.point_px.toPoint();
@@ -585,8 +643,10 @@ void TestPlayModes::eye_images_are_encoded_for_the_chosen_format() {
 void TestPlayModes::failing_runtime_interrupts_the_session() {
   SKIP_WITHOUT_RUNTIME();
   QProcessEnvironment env = simulated_runtime();
-  // Long enough for a first trial at the scripted patient's pace, far too short for ten.
-  env.insert(QStringLiteral("EGOREACH_SIMXR_FAIL_AFTER_FRAMES"), QStringLiteral("900"));
+  // After the calibration, long enough for a first trial at the scripted patient's pace, far
+  // too short for ten.
+  env.insert(QStringLiteral("EGOREACH_SIMXR_FAIL_AFTER_FRAMES"),
+             QString::number(kCalibrationFrames + 900));
   const Run r = play(session_args(QStringLiteral("reaching"), 10) + QStringList{"--xr"}, env);
   QVERIFY2(r.code == 1, qPrintable(r.err.right(3000)));
   QVERIFY2(r.err.contains(QStringLiteral("interrupted")), qPrintable(r.err.right(3000)));
@@ -601,6 +661,116 @@ void TestPlayModes::failing_runtime_interrupts_the_session() {
   const int committed = static_cast<int>(r.out.count(QStringLiteral("committed trial")));
   QVERIFY2(committed >= 1 && committed < 10, qPrintable(r.out));
   QCOMPARE(static_cast<int>(stored.value().size()), committed);
+}
+
+void TestPlayModes::calibration_measures_how_the_controllers_are_held_data() {
+  QTest::addColumn<QString>("hold");  // EGOREACH_SIMXR_GRIP_OFFSET, empty for the default
+  QTest::newRow("the default hold") << QString();
+  QTest::newRow("1.5 cm deeper, 1 cm along, turned 15, -10, 20 degrees")
+      << QStringLiteral("0.015,-0.01,15,-10,20");
+  QTest::newRow("2 cm shallower, turned -20 degrees about the hand")
+      << QStringLiteral("-0.02,0,0,0,-20");
+}
+
+void TestPlayModes::calibration_measures_how_the_controllers_are_held() {
+  SKIP_WITHOUT_RUNTIME();
+  QFETCH(QString, hold);
+  QProcessEnvironment env = headless_runtime();
+  if (!hold.isEmpty())
+    env.insert(QStringLiteral("EGOREACH_SIMXR_GRIP_OFFSET"), hold);
+  const std::size_t before = sessions().size();
+  const int trials = 2;
+  const Run r = play(session_args(QStringLiteral("reaching"), trials) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("calibrated in 1 attempt(s)")), qPrintable(r.err));
+  // Each hand's offset as the patient holds the controller (grip_offset.h's definition of a
+  // hold, independent of the measurement): within the core tests' noise-free bound of a
+  // tenth of a millimetre and a tenth of a degree, doubled for the printed digits.
+  auto parsed = tracking::parse_grip_hold(hold.isEmpty() ? "0,0,0,0,0" : hold.toStdString());
+  QVERIFY(parsed.ok());
+  for (const int side : {tracking::kLeft, tracking::kRight}) {
+    const QString hand = side == tracking::kLeft ? QStringLiteral("left") : QStringLiteral("right");
+    const std::optional<tracking::GripOffset> measured = reported_grip(r.err, hand);
+    QVERIFY2(measured.has_value(), qPrintable(r.err));
+    const tracking::GripOffset truth =
+        tracking::held_grip_offset(tracking::nominal_grip_offset({}, side), parsed.value());
+    const float wrist_m = glm::distance(measured->wrist_in_grip_m, truth.wrist_in_grip_m);
+    float worst_deg = 0.0f;
+    for (const auto& [a, b] :
+         {std::pair{measured->distal, truth.distal}, std::pair{measured->radial, truth.radial},
+          std::pair{measured->palmar, truth.palmar}})
+      worst_deg = std::max(worst_deg, glm::degrees(std::acos(std::min(1.0f, glm::dot(a, b)))));
+    qInfo("%s hand: the wrist measured %.5f m off, the hand's axes within %.3f degrees",
+          qPrintable(hand), double(wrist_m), double(worst_deg));
+    QVERIFY2(
+        wrist_m < 0.0002f && worst_deg < 0.2f,
+        qPrintable(QStringLiteral("%1: %2 m, %3 degrees").arg(hand).arg(wrist_m).arg(worst_deg)));
+  }
+  // Then the session plays on the calibrated skeleton: its trials land with their metrics.
+  QCOMPARE(sessions().size(), before + 1);
+  verify_reached_with_metrics(trials);
+}
+
+void TestPlayModes::restless_patient_fails_the_calibration_and_writes_nothing() {
+  SKIP_WITHOUT_RUNTIME();
+  QProcessEnvironment env = headless_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_RESTLESS"), QStringLiteral("1"));
+  const std::size_t before = sessions().size();
+  const Run r = play(session_args(QStringLiteral("reaching"), 2) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 1, qPrintable(QString::number(r.code) + ": " + r.err.right(3000)));
+  // Each attempt's failure, then the end: what failed and that nothing was written.
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    QVERIFY2(r.err.contains(QStringLiteral("egoreach-play: calibration, upright: not held still "
+                                           "(under 5 cm/s for 30 frames): hold it until the next "
+                                           "instruction (attempt %1 of 3)")
+                                .arg(attempt)),
+             qPrintable(r.err));
+  }
+  QVERIFY2(r.err.contains(QStringLiteral("egoreach-play: calibration failed after 3 attempts: "
+                                         "calibration, upright: not held still")),
+           qPrintable(r.err));
+  QVERIFY2(r.err.trimmed().endsWith(QStringLiteral("; nothing was written")), qPrintable(r.err));
+  QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
+  QCOMPARE(sessions().size(), before);
+}
+
+void TestPlayModes::hand_tracking_alone_is_calibrated_and_plays() {
+  SKIP_WITHOUT_RUNTIME();
+  QProcessEnvironment env = headless_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_CONTROLLERS"), QStringLiteral("0"));
+  env.insert(QStringLiteral("EGOREACH_SIMXR_HAND_TRACKING"), QStringLiteral("1"));
+  const int trials = 2;
+  const Run r = play(session_args(QStringLiteral("reaching"), trials) + QStringList{"--xr"}, env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("calibrated in 1 attempt(s)")), qPrintable(r.err));
+  // The wrists come from the hand joints: the grips the calibration reads from them sit as a
+  // controller held the default way would.
+  for (const int side : {tracking::kLeft, tracking::kRight}) {
+    const std::optional<tracking::GripOffset> measured = reported_grip(
+        r.err, side == tracking::kLeft ? QStringLiteral("left") : QStringLiteral("right"));
+    QVERIFY2(measured.has_value(), qPrintable(r.err));
+    QVERIFY(glm::distance(measured->wrist_in_grip_m,
+                          tracking::nominal_grip_offset({}, side).wrist_in_grip_m) < 0.0005f);
+  }
+  verify_reached_with_metrics(trials);
+}
+
+void TestPlayModes::verify_reached_with_metrics(int trials) const {
+  const std::vector<db::Session> all = sessions();
+  QVERIFY(!all.empty());
+  QCOMPARE(all.back().status, db::SessionStatus::kCompleted);
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto stored = db::TrialRepository(database.value())
+                    .list_for_session(db::Principal::local_operator(), all.back().id);
+  QVERIFY(stored.ok());
+  QCOMPARE(stored.value().size(), static_cast<std::size_t>(trials));
+  for (const db::Trial& t : stored.value()) {
+    QVERIFY(t.record.success);
+    QVERIFY2(t.record.movement_time_s && *t.record.movement_time_s > 0.0,
+             qPrintable(reach_error(t.record.details_json.value_or(""))));
+    QVERIFY(t.record.peak_speed_m_s && *t.record.peak_speed_m_s > 0.0);
+  }
 }
 
 QTEST_GUILESS_MAIN(TestPlayModes)

@@ -4,9 +4,13 @@
 // otherwise it is claimed and played with its trials and gain, its JSON progress lines
 // (targets shown, trials committed, the end) match the committed trials one for one; and
 // SIGTERM or SIGINT mid-session stops it, headless and in the headset (the simulated
-// runtime): the committed trials kept, the session 'stopped', exit status 3.
+// runtime): the committed trials kept, the session 'stopped', exit status 3. In the headset
+// the calibration's progress line comes before the session's; a calibration that fails
+// (a patient who never holds still) or is stopped leaves the planned session planned, with
+// nothing written.
 #include <QtTest>
 
+#include <cmath>
 #include <csignal>
 
 #include <QJsonDocument>
@@ -80,6 +84,8 @@ class TestPlaySession : public QObject {
   void a_stop_request_ends_the_session_stopped_data();
   void a_stop_request_ends_the_session_stopped();
   void the_headset_plays_a_planned_session_and_stops_on_request();
+  void a_failed_calibration_leaves_the_session_planned();
+  void a_stop_during_the_calibration_leaves_the_session_planned();
 
  private:
   std::int64_t plan(const std::string& game, int trials, double gain_db,
@@ -87,6 +93,9 @@ class TestPlaySession : public QObject {
   QStringList args(const QString& game, std::int64_t session, const QString& mode,
                    std::optional<std::int64_t> patient = std::nullopt) const;
   static QProcessEnvironment environment();
+  // The simulated runtime for --xr, its frames as fast as the game takes them (`pacing`
+  // "free") or in real time ("real").
+  static QProcessEnvironment headset_environment(const QString& pacing);
   db::Session session(std::int64_t id) const;
   std::vector<db::Trial> trials(std::int64_t session) const;
   std::size_t session_count() const;
@@ -350,10 +359,86 @@ void TestPlaySession::the_headset_plays_a_planned_session_and_stops_on_request()
       "no OpenXR runtime to play on: the simulated runtime (games/simxr) is not part of this "
       "build and EGOREACH_XR_TEST_RUNTIME is not set");
 #else
+  stop_mid_session(QStringLiteral("--xr"), headset_environment(QStringLiteral("free")), SIGTERM, 2);
+#endif
+}
+
+QProcessEnvironment TestPlaySession::headset_environment(const QString& pacing) {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+#ifdef EGOREACH_XR_RUNTIME_MANIFEST
   env.insert(QStringLiteral("XR_RUNTIME_JSON"), QStringLiteral(EGOREACH_XR_RUNTIME_MANIFEST));
+#endif
   env.insert(QStringLiteral("EGOREACH_SIMXR_EYE_SIZE"), QStringLiteral("240x264"));
-  stop_mid_session(QStringLiteral("--xr"), env, SIGTERM, 2);
+  env.insert(QStringLiteral("EGOREACH_SIMXR_PACING"), pacing);
+  return env;
+}
+
+void TestPlaySession::a_failed_calibration_leaves_the_session_planned() {
+#ifndef EGOREACH_XR_RUNTIME_MANIFEST
+  QSKIP("no OpenXR runtime to play on (see the_headset_plays_a_planned_session...)");
+#else
+  const std::int64_t id = plan("reaching", 3, 1.0);
+  QVERIFY(id > 0);
+  QProcessEnvironment env = headset_environment(QStringLiteral("free"));
+  env.insert(QStringLiteral("EGOREACH_SIMXR_RESTLESS"), QStringLiteral("1"));
+  QProcess p;
+  p.setProcessEnvironment(env);
+  p.start(QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play"),
+          args(QStringLiteral("reaching"), id, QStringLiteral("--xr")));
+  const Run r = finished(p, 180000);
+  QVERIFY2(r.code == 1, qPrintable(QString::number(r.code) + ": " + r.err.right(3000)));
+  // One progress line: the calibration failed, and why.
+  const std::vector<QJsonObject> lines = progress_lines(r.out);
+  QCOMPARE(lines.size(), std::size_t{1});
+  QCOMPARE(lines[0].value("event").toString(), QStringLiteral("calibration"));
+  QCOMPARE(lines[0].value("session").toInteger(), id);
+  QCOMPARE(lines[0].value("status").toString(), QStringLiteral("failed"));
+  QVERIFY2(lines[0].value("reason").toString().startsWith(
+               QStringLiteral("calibration failed after 3 attempts: calibration, upright: not "
+                              "held still")),
+           qPrintable(lines[0].value("reason").toString()));
+  QVERIFY2(r.err.contains(QStringLiteral("nothing was written")), qPrintable(r.err));
+  QCOMPARE(session(id).status, db::SessionStatus::kPlanned);
+  QVERIFY(trials(id).empty());
+#endif
+}
+
+void TestPlaySession::a_stop_during_the_calibration_leaves_the_session_planned() {
+#ifndef EGOREACH_XR_RUNTIME_MANIFEST
+  QSKIP("no OpenXR runtime to play on (see the_headset_plays_a_planned_session...)");
+#else
+  const std::int64_t id = plan("reaching", 3, 1.0);
+  QVERIFY(id > 0);
+  // In real time, so that the calibration's 24 s are still under way when the stop comes.
+  QProcess p;
+  p.setProcessEnvironment(headset_environment(QStringLiteral("real")));
+  p.start(QStringLiteral(EGOREACH_BIN_DIR "/egoreach-play"),
+          args(QStringLiteral("reaching"), id, QStringLiteral("--xr")));
+  QVERIFY(p.waitForStarted(30000));
+  // The runtime's description comes just before the calibration starts.
+  QString err;
+  QElapsedTimer waited;
+  waited.start();
+  while (!err.contains(QStringLiteral("egoreach-play: OpenXR runtime")) &&
+         waited.elapsed() < 60000 && p.state() == QProcess::Running) {
+    p.waitForReadyRead(200);
+    err += QString::fromUtf8(p.readAllStandardError());
+  }
+  QVERIFY2(err.contains(QStringLiteral("egoreach-play: OpenXR runtime")), qPrintable(err));
+  QTest::qWait(1000);
+  QVERIFY(p.state() == QProcess::Running);
+  ::kill(static_cast<pid_t>(p.processId()), SIGTERM);
+  Run r = finished(p, 60000);
+  r.err = err + r.err;
+  QVERIFY2(r.code == 3, qPrintable(QString::number(r.code) + ": " + r.err.right(3000)));
+  QVERIFY2(r.err.contains(QStringLiteral("stopped on request during the calibration; nothing was "
+                                         "written")),
+           qPrintable(r.err));
+  const std::vector<QJsonObject> lines = progress_lines(r.out);
+  QCOMPARE(lines.size(), std::size_t{1});
+  QCOMPARE(lines[0].value("status").toString(), QStringLiteral("failed"));
+  QCOMPARE(session(id).status, db::SessionStatus::kPlanned);
+  QVERIFY(trials(id).empty());
 #endif
 }
 
@@ -385,6 +470,21 @@ void TestPlaySession::stop_mid_session(const QString& mode, const QProcessEnviro
   QVERIFY2(r.code == 3, qPrintable(QString::number(r.code) + ": " + r.err.right(3000)));
   const std::vector<QJsonObject> lines = progress_lines(r.out);
   const std::vector<QJsonObject> committed = events(lines, "trial");
+  if (mode == QStringLiteral("--xr")) {
+    // The calibration's outcome first, then the session's line.
+    QVERIFY(lines.size() >= 2);
+    QCOMPARE(lines[0].value("event").toString(), QStringLiteral("calibration"));
+    QCOMPARE(lines[0].value("session").toInteger(), id);
+    QCOMPARE(lines[0].value("status").toString(), QStringLiteral("calibrated"));
+    QCOMPARE(lines[0].value("attempts").toInt(), 1);
+    QVERIFY(lines[0].value("stature_m").toDouble() > 1.0);
+    const QJsonObject wrist = lines[0]["grips"]["right"]["wrist_in_grip_m"].toObject();
+    QVERIFY2(std::abs(wrist["x"].toDouble() - 0.025) < 0.001 &&
+                 std::abs(wrist["y"].toDouble() - 0.06) < 0.001 &&
+                 std::abs(wrist["z"].toDouble()) < 0.001,
+             qPrintable(QJsonDocument(lines[0]).toJson(QJsonDocument::Compact)));
+    QCOMPARE(lines[1].value("event").toString(), QStringLiteral("session"));
+  }
   QCOMPARE(lines.back().value("event").toString(), QStringLiteral("end"));
   QCOMPARE(lines.back().value("status").toString(), QStringLiteral("stopped"));
   QCOMPARE(lines.back().value("committed").toInt(), static_cast<int>(committed.size()));

@@ -20,6 +20,7 @@
 
 #include "cli/commands/commands.h"
 #include "cli/commands/motion_options.h"
+#include "cli/grip_offset_json.h"
 #include "cli/json_writer.h"
 #include "egoreach/core/io/excerpt.h"
 #include "egoreach/core/task/self_contact.h"
@@ -75,24 +76,6 @@ Result<std::array<bool, tracking::kTrackerRoleCount>> trackers_from_options(
   return worn;
 }
 
-// In the grip's frame (tracked_devices.h).
-void write_vector(JsonWriter& json, std::string_view key, glm::vec3 v) {
-  json.begin_object(key)
-      .field("x", static_cast<double>(v.x))
-      .field("y", static_cast<double>(v.y))
-      .field("z", static_cast<double>(v.z))
-      .end_object();
-}
-
-void write_offset(JsonWriter& json, std::string_view key, const tracking::GripOffset& offset) {
-  json.begin_object(key);
-  write_vector(json, "wrist_in_grip_m", offset.wrist_in_grip_m);
-  write_vector(json, "distal", offset.distal);
-  write_vector(json, "radial", offset.radial);
-  write_vector(json, "palmar", offset.palmar);
-  json.end_object();
-}
-
 double angle_deg(glm::vec3 a, glm::vec3 b) {
   return glm::degrees(std::acos(std::clamp(static_cast<double>(glm::dot(a, b)), -1.0, 1.0)));
 }
@@ -104,8 +87,8 @@ void write_grips(JsonWriter& json, const tracking::ReplayResult& result) {
     const tracking::GripOffset& measured = (*result.measured_grips)[side];
     const tracking::GripOffset& held = result.held_grips[side];
     json.begin_object(side == tracking::kLeft ? "LeftHand" : "RightHand");
-    write_offset(json, "measured", measured);
-    write_offset(json, "held", held);
+    write_grip_offset(json, "measured", measured);
+    write_grip_offset(json, "held", held);
     json.field("wrist_error_m",
                static_cast<double>(glm::distance(measured.wrist_in_grip_m, held.wrist_in_grip_m)))
         .field("distal_error_deg", angle_deg(measured.distal, held.distal))

@@ -664,7 +664,7 @@ XrResult xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
       for_each_bound_device(target, [&](const std::string& device) {
-        log->apply(monotonic_now_ns(), target.action->name, device, vibration.duration,
+        log->apply(runtime_now_ns(*target.session), target.action->name, device, vibration.duration,
                    vibration.frequency, vibration.amplitude);
       });
     return XR_SUCCESS;
@@ -681,7 +681,7 @@ XrResult xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info)
       return XR_SESSION_NOT_FOCUSED;
     if (HapticsLog* log = runtime().haptics_log.get())
       for_each_bound_device(target, [&](const std::string& device) {
-        log->stop(monotonic_now_ns(), target.action->name, device);
+        log->stop(runtime_now_ns(*target.session), target.action->name, device);
       });
     return XR_SUCCESS;
   });

@@ -163,11 +163,14 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
       return r;
     if (!s->running)
       return fail(XR_ERROR_SESSION_NOT_RUNNING, where, "the session is not running");
-    const FrameSlot slot = s->timing->next(monotonic_now_ns());
+    // Free pacing: the next slot after the last one, at once.
+    const bool free_pacing = rt.instance->settings.free_pacing;
+    const FrameSlot slot = s->timing->next(free_pacing ? 0 : monotonic_now_ns());
     const XrDuration period = s->timing->period_ns();
     ++s->waits_not_begun;
     lock.unlock();
-    sleep_until_ns(slot.wake_ns);
+    if (!free_pacing)
+      sleep_until_ns(slot.wake_ns);
     lock.lock();
     if (const XrResult r = find_session(where, session, &s); XR_FAILED(r))
       return r;
@@ -179,6 +182,10 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
             ? XR_TRUE
             : XR_FALSE;
     s->last_predicted_ns = slot.display_ns;
+    if (s->queued_state == XR_SESSION_STATE_FOCUSED && !s->focused) {
+      s->focused = true;
+      s->poses->focus(session_seconds(*s, slot.display_ns));
+    }
     ++s->waits;
     if (s->queued_state == XR_SESSION_STATE_READY && !s->exit_requested)
       queue_session_state(raw(session), *s, XR_SESSION_STATE_SYNCHRONIZED);

@@ -7,6 +7,8 @@
 #include <glm/gtx/quaternion.hpp>
 
 #include "egoreach/core/motion/bvh.h"
+#include "egoreach/core/simulation/default_humanoid.h"
+#include "egoreach/core/tracking/calibration_sequence.h"
 #include "egoreach/core/tracking/headset_model.h"
 #include "framework/simulated_input.h"
 #include "framework/simulated_subject.h"
@@ -28,17 +30,75 @@ class DeviceDeriver {
       return Error{model.error()};
     DeviceDeriver d;
     d.model_ = std::move(model).value();
+    tracking::hold_grips(settings.grip_hold, d.model_);
+    d.controllers_ = settings.controllers;
     d.global_.resize(static_cast<std::size_t>(skeleton.joint_count()));
     return d;
   }
   tracking::TrackedDevices derive(const Skeleton& skeleton, const Pose& pose) {
     compute_global_transforms(skeleton, pose, global_);
-    return tracking::derive_tracked_devices(skeleton, global_, model_);
+    tracking::TrackedDevices devices = tracking::derive_tracked_devices(skeleton, global_, model_);
+    if (!controllers_) {
+      for (int h = 0; h < tracking::kHandCount; ++h)
+        devices.grip[static_cast<std::size_t>(h)].valid =
+            devices.aim[static_cast<std::size_t>(h)].valid = false;
+    }
+    return devices;
   }
+  const tracking::HeadsetModel& model() const { return model_; }
 
  private:
   tracking::HeadsetModel model_;
+  bool controllers_ = true;
   std::vector<RigidTransform> global_;
+};
+
+// The in-headset calibration as the patient performs it: the fixed schedule
+// (follow_calibration_schedule) from the first focused frame, for the six postures' windows
+// of one attempt, or through every attempt for a restless patient, who sways sideways on the
+// chair (3 cm at 1 Hz: under 5 cm/s for less than a tenth of a second at a time).
+class CalibrationScript {
+ public:
+  static Result<CalibrationScript> make(const Skeleton& skeleton, const Pose& reference,
+                                        const tracking::HeadsetModel& held,
+                                        const Settings& settings) {
+    auto performer = tracking::PosturePerformer::create(skeleton, reference, held);
+    if (!performer)
+      return Error{"the calibration's postures: " + performer.error()};
+    CalibrationScript script;
+    script.performer_.emplace(std::move(performer).value());
+    script.restless_ = settings.restless;
+    return script;
+  }
+  void focus(double time_s) {
+    if (!start_s_)
+      start_s_ = time_s;
+  }
+  // When the script is over (the first focused frame's time plus its length); none before
+  // that frame.
+  std::optional<double> end_s() const {
+    if (!start_s_)
+      return std::nullopt;
+    const double length_s = restless_ ? timing_.max_attempts * timing_.attempt_s()
+                                      : tracking::kCalibrationPostureCount * timing_.posture_s;
+    return *start_s_ + length_s;
+  }
+  bool performing(double time_s) const { return !end_s() || time_s < *end_s(); }
+  // The posture at time_s (upright before the first focused frame). Precondition:
+  // performing(time_s).
+  void pose_at(double time_s, Pose& pose) {
+    const double t = start_s_ ? time_s - *start_s_ : 0.0;
+    (void)tracking::follow_calibration_schedule(*performer_, timing_, t, pose);
+    if (restless_ && start_s_)
+      pose.local_translations_m[0].x += 0.03f * static_cast<float>(std::sin(2.0 * kPi * t));
+  }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  std::optional<tracking::PosturePerformer> performer_;
+  tracking::SequenceTiming timing_;
+  bool restless_ = false;
+  std::optional<double> start_s_;
 };
 
 // A BVH recording replayed in a loop: frame floor(t / frame time) modulo the frame count, so
@@ -61,11 +121,25 @@ class BvhReplay final : public PoseSource {
       return make_error(path + ": " + deriver.error());
     replay->deriver_ = std::move(deriver).value();
     replay->pose_ = replay->motion_.pose_at(0);
+    if (settings.calibration) {
+      auto script =
+          CalibrationScript::make(skeleton, replay->pose_, replay->deriver_->model(), settings);
+      if (!script)
+        return make_error(path + ": " + script.error());
+      replay->script_.emplace(std::move(script).value());
+    }
     return std::unique_ptr<PoseSource>(std::move(replay));
   }
 
   const DeviceSample& sample(double time_s) override {
-    const double frames = std::floor(std::max(time_s, 0.0) / motion_.frame_time_s);
+    if (script_ && script_->performing(time_s)) {
+      script_->pose_at(time_s, pose_);
+      current_.devices = deriver_->derive(motion_.skeleton, pose_);
+      frame_ = -1;
+      return current_;
+    }
+    const double from_s = script_ ? time_s - *script_->end_s() : time_s;
+    const double frames = std::floor(std::max(from_s, 0.0) / motion_.frame_time_s);
     const int frame = static_cast<int>(std::fmod(frames, static_cast<double>(motion_.frame_count)));
     if (frame != frame_) {
       motion_.pose_at(frame, pose_);
@@ -74,11 +148,16 @@ class BvhReplay final : public PoseSource {
     }
     return current_;
   }
+  void focus(double time_s) override {
+    if (script_)
+      script_->focus(time_s);
+  }
 
  private:
   explicit BvhReplay(BvhMotion motion) : motion_(std::move(motion)) {}
   BvhMotion motion_;
   std::optional<DeviceDeriver> deriver_;
+  std::optional<CalibrationScript> script_;
   Pose pose_;
   int frame_ = -1;
   DeviceSample current_;
@@ -113,7 +192,10 @@ class ScriptedPatient final : public PoseSource {
     }
     if (!history_.empty() && time_s == history_.back().first)
       return history_.back().second;
-    subject_->patient().pose_at(time_s, pose_);
+    if (script_ && script_->performing(time_s))
+      script_->pose_at(time_s, pose_);
+    else
+      subject_->patient().pose_at(time_s, pose_);
     DeviceSample s;
     s.devices = deriver_->derive(subject_->skeleton(), pose_);
     apply_answer(time_s, s);
@@ -122,6 +204,12 @@ class ScriptedPatient final : public PoseSource {
     if (history_.size() > kHistory)
       history_.pop_front();
     return history_.back().second;
+  }
+
+  void focus(double time_s) override {
+    focused_s_ = time_s;
+    if (script_)
+      script_->focus(time_s);
   }
 
   void observe(const PatientScene& scene) override {
@@ -190,6 +278,19 @@ class ScriptedPatient final : public PoseSource {
     if (!deriver)
       return Error{"the scripted patient's headset: " + deriver.error()};
     deriver_ = std::move(deriver).value();
+    script_.reset();
+    if (settings_.calibration) {
+      // From the seated pose with both arms hanging (the patient's pose at 0 has the reaching
+      // hand on its start point).
+      auto script = CalibrationScript::make(subject_->skeleton(),
+                                            simulation::make_seated_pose(subject_->skeleton()),
+                                            deriver_->model(), settings_);
+      if (!script)
+        return Error{"the scripted patient: " + script.error()};
+      script_.emplace(std::move(script).value());
+      if (focused_s_)
+        script_->focus(*focused_s_);
+    }
     input_ = std::make_unique<games::SimulatedPatientInput>(subject_->patient());
     hand_ = hand;
     history_.clear();
@@ -231,6 +332,8 @@ class ScriptedPatient final : public PoseSource {
   std::unique_ptr<games::SimulatedSubject> subject_;
   std::unique_ptr<games::SimulatedPatientInput> input_;
   std::optional<DeviceDeriver> deriver_;
+  std::optional<CalibrationScript> script_;
+  std::optional<double> focused_s_;
   task::Handedness hand_ = task::Handedness::kRight;
   Pose pose_;
   std::deque<std::pair<double, DeviceSample>> history_;

@@ -4,7 +4,13 @@
 // default humanoid) who reaches for the targets the application describes through
 // XR_EGOREACH_simulated_patient and answers the detection question. Both turn a body pose
 // into what a headset reports with core's derive_tracked_devices (with the trackers and hand
-// joints the settings ask for).
+// joints the settings ask for, both controllers held as EGOREACH_SIMXR_GRIP_OFFSET says).
+// Unless EGOREACH_SIMXR_CALIBRATION=0, both first perform the in-headset calibration
+// (tracking/calibration_sequence.h) on its fixed schedule from the session's first focused
+// frame, with their own skeleton (the replay's postures start from the recording's first
+// frame), for the six postures' windows of one attempt; then the patient plays, or the
+// recording plays from its first frame. A restless patient (EGOREACH_SIMXR_RESTLESS=1)
+// sways on the chair through every attempt instead of holding still.
 // Units: seconds of the session clock, metres; frame: world = STAGE.
 
 #include <array>
@@ -55,6 +61,9 @@ class PoseSource {
   // with the latest time asked and answers an earlier one from the frames it has kept.
   virtual const DeviceSample& sample(double time_s) = 0;
   virtual void observe(const PatientScene& /*scene*/) {}
+  // The session's first focused frame is displayed at time_s: a patient who calibrates
+  // (Settings::calibration) performs the in-headset calibration's schedule from there.
+  virtual void focus(double /*time_s*/) {}
   // The answer to the latest question, once given.
   virtual std::optional<PatientAnswer> answer() const { return std::nullopt; }
 };

@@ -130,6 +130,7 @@ struct Session {
   bool running = false;
   bool exit_requested = false;
   bool lost = false;
+  bool focused = false;  // a frame was waited for once the session was focused
   XrViewConfigurationType view_configuration = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
   // Frame loop: xrWaitFrame -> xrBeginFrame -> xrEndFrame.
   std::optional<FrameTiming> timing;

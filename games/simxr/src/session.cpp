@@ -38,6 +38,12 @@ void begin_stopping(std::uint64_t handle, Session& session) {
   }
 }
 
+XrTime runtime_now_ns(const Session& session) {
+  if (runtime().instance->settings.free_pacing && session.last_predicted_ns > 0)
+    return session.last_predicted_ns;
+  return monotonic_now_ns();
+}
+
 void count_frame(std::uint64_t handle, Session& session) {
   const Settings& settings = runtime().instance->settings;
   const std::int64_t frames = session.frames_submitted;

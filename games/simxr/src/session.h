@@ -26,6 +26,10 @@ void count_frame(std::uint64_t handle, Session& session);
 // Steps the running session down to STOPPING (an exit).
 void begin_stopping(std::uint64_t handle, Session& session);
 
+// Now on the session's clock: CLOCK_MONOTONIC, or with EGOREACH_SIMXR_PACING=free (a virtual
+// clock) the display time of the frame under way.
+XrTime runtime_now_ns(const Session& session);
+
 // The session clock in seconds from an XrTime.
 inline double session_seconds(const Session& session, XrTime time) {
   return static_cast<double>(time - session.epoch_ns) * 1e-9;

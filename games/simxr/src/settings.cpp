@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <string_view>
+#include <tuple>
 
 #include "gl_context.h"
 
@@ -116,6 +117,17 @@ Status trackers(const char* text, std::array<bool, tracking::kTrackerRoleCount>&
   return {};
 }
 
+// A 0 / 1 switch; absent = `otherwise`.
+Result<bool> flag(const Environment& env, const char* name, bool otherwise) {
+  const char* text = env(name);
+  if (text == nullptr)
+    return otherwise;
+  const std::string_view value(text);
+  if (value != "0" && value != "1")
+    return bad(name, value, "0 or 1");
+  return value == "1";
+}
+
 Result<std::vector<std::int64_t>> formats(const char* text) {
   constexpr const char* kName = "EGOREACH_SIMXR_SWAPCHAIN_FORMATS";
   std::vector<std::int64_t> list;
@@ -197,11 +209,32 @@ Result<Settings> read_settings(const Environment& env) {
     if (Status worn = trackers(text, s.trackers); !worn)
       return Error{worn.error()};
   }
-  if (const char* text = env("EGOREACH_SIMXR_HAND_TRACKING")) {
+  for (const auto& [name, value, otherwise] :
+       {std::tuple{"EGOREACH_SIMXR_HAND_TRACKING", &s.hand_tracking, false},
+        std::tuple{"EGOREACH_SIMXR_CONTROLLERS", &s.controllers, true},
+        std::tuple{"EGOREACH_SIMXR_CALIBRATION", &s.calibration, true},
+        std::tuple{"EGOREACH_SIMXR_RESTLESS", &s.restless, false}}) {
+    auto set = flag(env, name, otherwise);
+    if (!set)
+      return Error{set.error()};
+    *value = set.value();
+  }
+  if (!s.controllers && !s.hand_tracking)
+    return make_error(
+        "EGOREACH_SIMXR_CONTROLLERS=0 needs EGOREACH_SIMXR_HAND_TRACKING=1: without controllers "
+        "only the hands can be tracked");
+  if (const char* text = env("EGOREACH_SIMXR_GRIP_OFFSET")) {
+    auto hold = tracking::parse_grip_hold(text);
+    if (!hold)
+      return bad("EGOREACH_SIMXR_GRIP_OFFSET", text,
+                 "depth_m,lateral_m,roll_deg,pitch_deg,yaw_deg (" + hold.error() + ")");
+    s.grip_hold = hold.value();
+  }
+  if (const char* text = env("EGOREACH_SIMXR_PACING")) {
     const std::string_view value(text);
-    if (value != "0" && value != "1")
-      return bad("EGOREACH_SIMXR_HAND_TRACKING", value, "0 or 1");
-    s.hand_tracking = value == "1";
+    if (value != "real" && value != "free")
+      return bad("EGOREACH_SIMXR_PACING", value, "real or free");
+    s.free_pacing = value == "free";
   }
   s.swapchain_formats = default_swapchain_formats();
   if (const char* text = env("EGOREACH_SIMXR_SWAPCHAIN_FORMATS")) {

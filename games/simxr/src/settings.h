@@ -13,6 +13,7 @@
 
 #include "egoreach/core/result.h"
 #include "egoreach/core/task/thesis_targets.h"
+#include "egoreach/core/tracking/grip_offset.h"
 #include "egoreach/core/tracking/tracked_devices.h"
 
 namespace egoreach::simxr {
@@ -47,6 +48,19 @@ struct Settings {
   // EGOREACH_SIMXR_TRACKERS=left_elbow,right_elbow,chest,waist (any of them, comma-separated).
   std::array<bool, tracking::kTrackerRoleCount> trackers{};
   bool hand_tracking = false;  // EGOREACH_SIMXR_HAND_TRACKING=1: XR_EXT_hand_tracking offered
+  bool controllers = true;     // EGOREACH_SIMXR_CONTROLLERS=0: grips and aims never tracked
+  // How the patient holds both controllers off the default (grip_offset.h):
+  // EGOREACH_SIMXR_GRIP_OFFSET=depth_m,lateral_m,roll_deg,pitch_deg,yaw_deg.
+  tracking::GripHold grip_hold;
+  // EGOREACH_SIMXR_CALIBRATION=0: the patient does not perform the in-headset calibration's
+  // postures from the first focused frame (for clients that do not ask for them).
+  bool calibration = true;
+  // EGOREACH_SIMXR_RESTLESS=1: the patient sways on the chair through the calibration, never
+  // holding a posture still.
+  bool restless = false;
+  // EGOREACH_SIMXR_PACING=free: frames come as fast as the application asks, their display
+  // times still one period apart (a virtual clock; for tests), instead of real time.
+  bool free_pacing = false;
   // What xrEnumerateSwapchainFormats lists, in order (GL internal formats):
   // EGOREACH_SIMXR_SWAPCHAIN_FORMATS=GL_SRGB8_ALPHA8,GL_RGBA8,... (default_swapchain_formats()).
   std::vector<std::int64_t> swapchain_formats;

@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -50,6 +51,8 @@ class NullSink final : public games::TrialSink {
 };
 
 void BM_HeadsetSessionFrame(benchmark::State& state) {
+  // The game's frames: the scripted patient reaches from the first frame (no calibration).
+  setenv("EGOREACH_SIMXR_CALIBRATION", "0", 0);
   auto session = xr::HeadsetSession::create({});
   if (!session) {
     state.SkipWithError(session.error().c_str());

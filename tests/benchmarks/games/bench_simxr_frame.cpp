@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
   // The build's simulated runtime unless another is named.
   setenv("XR_RUNTIME_JSON", EGOREACH_SIMXR_MANIFEST, 0);
   setenv("EGOREACH_SIMXR_QUIET", "1", 0);
+  setenv("EGOREACH_SIMXR_CALIBRATION", "0", 0);  // the game's frames, not the postures'
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -204,6 +204,9 @@ class TestSimxrClient : public QObject {
   void initTestCase() {
     setenv("XR_RUNTIME_JSON", EGOREACH_SIMXR_MANIFEST, 1);
     setenv("EGOREACH_SIMXR_QUIET", "1", 1);  // misuse is on purpose here
+    // This client asks for no calibration: the patient plays (or the recording replays) from
+    // the first frame.
+    setenv("EGOREACH_SIMXR_CALIBRATION", "0", 1);
     unsetenv("XR_ENABLE_API_LAYERS");
   }
 

@@ -11,9 +11,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "entry_points.h"
 #include "frame_timing.h"
@@ -104,6 +108,108 @@ class TestSimxrParts : public QObject {
     }
   }
 
+  void calibration_settings() {
+    auto defaults = read({});
+    QVERIFY(defaults.ok());
+    const Settings& d = defaults.value();
+    QVERIFY(d.controllers && d.calibration && !d.restless && !d.free_pacing);
+    QCOMPARE(d.grip_hold.depth_m, 0.0f);
+    auto s = read({{"EGOREACH_SIMXR_CONTROLLERS", "0"},
+                   {"EGOREACH_SIMXR_HAND_TRACKING", "1"},
+                   {"EGOREACH_SIMXR_CALIBRATION", "0"},
+                   {"EGOREACH_SIMXR_RESTLESS", "1"},
+                   {"EGOREACH_SIMXR_PACING", "free"},
+                   {"EGOREACH_SIMXR_GRIP_OFFSET", "0.01,-0.005,10,0,-20"}});
+    QVERIFY2(s.ok(), s.ok() ? "" : s.error().c_str());
+    QVERIFY(!s.value().controllers && !s.value().calibration && s.value().restless &&
+            s.value().free_pacing);
+    QCOMPARE(s.value().grip_hold.depth_m, 0.01f);
+    QCOMPARE(s.value().grip_hold.lateral_m, -0.005f);
+    QVERIFY(std::abs(s.value().grip_hold.roll_rad - 10.0f * 3.14159265f / 180.0f) < 1e-6f);
+    QVERIFY(std::abs(s.value().grip_hold.yaw_rad + 20.0f * 3.14159265f / 180.0f) < 1e-6f);
+    QVERIFY(!read({{"EGOREACH_SIMXR_PACING", "real"}}).value().free_pacing);
+    // Without controllers only the hands can be tracked.
+    auto handless = read({{"EGOREACH_SIMXR_CONTROLLERS", "0"}});
+    QVERIFY(!handless.ok());
+    QVERIFY2(handless.error().find("EGOREACH_SIMXR_HAND_TRACKING") != std::string::npos,
+             handless.error().c_str());
+  }
+
+  // The scripted patient performs the calibration's schedule from the first focused frame
+  // (4 s a posture), then plays; held off the default, its grips move as held; a restless
+  // patient never holds the headset still.
+  void scripted_patient_follows_the_calibration_schedule() {
+    Settings settings;
+    auto made = make_pose_source(settings);
+    QVERIFY2(made.ok(), made.ok() ? "" : made.error().c_str());
+    PoseSource& patient = *made.value();
+    const double focus_s = 0.5;
+    (void)patient.sample(0.1);
+    patient.focus(focus_s);
+    const auto spread_m = [&](double t) {
+      const tracking::TrackedDevices& d = patient.sample(t).devices;
+      return glm::distance(d.grip[tracking::kLeft].position_m, d.grip[tracking::kRight].position_m);
+    };
+    // Upright (window 0), arms out (1), the right hand on the left shoulder (2), the left on
+    // the right shoulder (3), each at its window's middle; the windows start at focus_s.
+    QVERIFY2(spread_m(focus_s + 2.0) < 0.5f, qPrintable(QString::number(spread_m(focus_s + 2.0))));
+    // Times go forward, as a session asks them.
+    QVERIFY(spread_m(focus_s + 3.95) < 0.5f && spread_m(focus_s + 4.05) > 1.4f);
+    QVERIFY2(spread_m(focus_s + 6.0) > 1.4f, qPrintable(QString::number(spread_m(focus_s + 6.0))));
+    const tracking::TrackedDevices touch_left = patient.sample(focus_s + 10.0).devices;
+    const tracking::TrackedDevices& head = touch_left;
+    // The world's +X is the patient's left (seated at the origin facing +Z).
+    QVERIFY(touch_left.grip[tracking::kRight].position_m.x > 0.1f);
+    QVERIFY(touch_left.grip[tracking::kRight].position_m.y > head.head.position_m.y - 0.3f);
+    const tracking::TrackedDevices touch_right = patient.sample(focus_s + 14.0).devices;
+    QVERIFY(touch_right.grip[tracking::kLeft].position_m.x < -0.1f);
+    // After the six windows the patient plays: its hands back where it starts reaching from.
+    QVERIFY(spread_m(focus_s + 24.5) < 0.6f);
+
+    // Held 2 cm deeper: in the same posture both grips sit 2 cm further along the hand.
+    settings.grip_hold.depth_m = 0.02f;
+    auto held = make_pose_source(settings);
+    QVERIFY(held.ok());
+    held.value()->focus(focus_s);
+    auto plain = make_pose_source(Settings{});
+    QVERIFY(plain.ok());
+    plain.value()->focus(focus_s);
+    const tracking::TrackedDevices a = plain.value()->sample(focus_s + 6.0).devices;
+    const tracking::TrackedDevices b = held.value()->sample(focus_s + 6.0).devices;
+    for (int side = 0; side < tracking::kHandCount; ++side) {
+      const float moved_m = glm::distance(a.grip[side].position_m, b.grip[side].position_m);
+      QVERIFY2(std::abs(moved_m - 0.02f) < 1e-4f, qPrintable(QString::number(moved_m)));
+    }
+
+    // Restless: through every attempt (3 x 28 s at 90 Hz) the head never stays under 5 cm/s,
+    // each speed over the last 0.1 s, for the 30 frames the steadiness rule needs.
+    Settings restless_settings;
+    restless_settings.restless = true;
+    auto restless = make_pose_source(restless_settings);
+    QVERIFY(restless.ok());
+    restless.value()->focus(0.0);
+    std::vector<glm::vec3> head_m;
+    for (int frame = 0; frame < 84 * 90; ++frame)
+      head_m.push_back(restless.value()->sample(frame / 90.0).devices.head.position_m);
+    int run = 0, longest = 0;
+    for (std::size_t f = 9; f < head_m.size(); ++f) {
+      const bool slow = glm::distance(head_m[f], head_m[f - 9]) / 0.1f < 0.05f;
+      run = slow ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+    QVERIFY2(longest > 0 && longest < 30, qPrintable(QString::number(longest)));
+
+    // Without controllers: no grip nor aim, the hands' joints instead.
+    Settings handed;
+    handed.controllers = false;
+    handed.hand_tracking = true;
+    auto hands = make_pose_source(handed);
+    QVERIFY(hands.ok());
+    const tracking::TrackedDevices h = hands.value()->sample(1.0).devices;
+    for (int side = 0; side < tracking::kHandCount; ++side)
+      QVERIFY(!h.grip[side].valid && !h.aim[side].valid && h.hands[side].valid);
+  }
+
   void settings_refused_naming_the_variable() {
     const std::vector<std::pair<std::string, std::string>> bad = {
         {"EGOREACH_SIMXR_FRAMES", "0"},
@@ -128,6 +234,13 @@ class TestSimxrParts : public QObject {
         {"EGOREACH_SIMXR_TRACKERS", "Chest"},
         {"EGOREACH_SIMXR_HAND_TRACKING", "yes"},
         {"EGOREACH_SIMXR_HAND_TRACKING", ""},
+        {"EGOREACH_SIMXR_CONTROLLERS", "no"},
+        {"EGOREACH_SIMXR_CALIBRATION", "2"},
+        {"EGOREACH_SIMXR_RESTLESS", "true"},
+        {"EGOREACH_SIMXR_PACING", "fast"},
+        {"EGOREACH_SIMXR_GRIP_OFFSET", "0.01,0,0,0"},
+        {"EGOREACH_SIMXR_GRIP_OFFSET", "0.2,0,0,0,0"},
+        {"EGOREACH_SIMXR_GRIP_OFFSET", "0,0,90,0,0"},
         {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", ""},
         {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_RGBA8,GL_RGBA8"},
         {"EGOREACH_SIMXR_SWAPCHAIN_FORMATS", "GL_RGBA8,,GL_RGBA16F"},

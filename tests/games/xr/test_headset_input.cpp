@@ -113,7 +113,10 @@ Played TestHeadsetInput::play(const std::vector<std::pair<const char*, const cha
       {"XR_RUNTIME_JSON", EGOREACH_SIMXR_MANIFEST},
       {"EGOREACH_SIMXR_MOTION", test::mocap_path(kRecording)},
       {"EGOREACH_SIMXR_TRACKERS", ""},
-      {"EGOREACH_SIMXR_HAND_TRACKING", "0"}};
+      {"EGOREACH_SIMXR_HAND_TRACKING", "0"},
+      // The input on the default humanoid, uncalibrated: the recording replays from the first
+      // frame.
+      {"EGOREACH_SIMXR_CALIBRATION", "0"}};
   for (const auto& [name, value] : settings)
     qputenv(name, QByteArray::fromStdString(value));
   for (const auto& [name, value] : extra)
