@@ -240,6 +240,7 @@ void TestCliExportMotion::older_schema_is_exported_unmigrated() {
   // Still version 4: read-only opening migrates nothing.
   db::OpenOptions ro;
   ro.read_only = true;
+  ro.accept_older_schema = true;
   auto db = db::Database::open(db::DatabaseLocation::sqlite(old_db.toStdString()), ro);
   QCOMPARE(db.value().schema_version().value(), 4);
 }
