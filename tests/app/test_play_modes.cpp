@@ -11,13 +11,13 @@
 // interrupted. Every --xr session starts with the in-headset calibration, which the scripted
 // patient performs: controllers held off the default are measured as held (and the session
 // then plays), a patient who never holds still fails it with nothing written, and a patient
-// tracked by hand tracking alone is calibrated and plays. After the trials, --questionnaire veq is answered on the headset's panel by the
-// runtime's scripted patient (pointing and select, through the OpenXR actions, under the
-// validation layer) and stored with the session's id, its scores those of the published rule
-// recomputed here from the scripted answers; the dumped eye images show the panel with its
-// text where it projects; a session that ends during the questionnaire keeps its trials and
-// stores no response; an unknown id, a clinical scale or a headless session's questionnaire
-// is refused with nothing written.
+// tracked by hand tracking alone is calibrated and plays. After the trials, --questionnaire veq is
+// answered on the headset's panel by the runtime's scripted patient (pointing and select, through
+// the OpenXR actions, under the validation layer) and stored with the session's id, its scores
+// those of the published rule recomputed here from the scripted answers; the dumped eye images show
+// the panel with its text where it projects; a session that ends during the questionnaire keeps its
+// trials and stores no response; an unknown id, a clinical scale or a headless session's
+// questionnaire is refused with nothing written.
 #include <QtTest>
 
 #include <QImage>
@@ -845,6 +845,8 @@ void TestPlayModes::questionnaire_cut_short_stores_nothing() {
                     .list_for_session(db::Principal::local_operator(), session.id);
   QVERIFY(stored.ok() && stored.value().size() == 1);
   QCOMPARE(responses().size(), responses_before);
+}
+
 void TestPlayModes::calibration_measures_how_the_controllers_are_held_data() {
   QTest::addColumn<QString>("hold");  // EGOREACH_SIMXR_GRIP_OFFSET, empty for the default
   QTest::newRow("the default hold") << QString();
