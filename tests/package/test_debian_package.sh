@@ -109,7 +109,10 @@ run /usr/bin/egoreach-play --headless --game reaching --db "$clinic" --patient 1
 [ "$(grep -c '^committed trial' "$work/headless.log")" -eq 3 ] || fail "headless: not 3 trials"
 
 step "egoreach-play --xr on the installed simulated runtime"
-XR_RUNTIME_JSON=/usr/share/egoreach/egoreach-simxr.json EGOREACH_SIMXR_FRAMES=400 \
+# The in-headset calibration takes 2,160 frames (24 s at 90 Hz) before the session; free
+# pacing runs them on the runtime's virtual clock.
+XR_RUNTIME_JSON=/usr/share/egoreach/egoreach-simxr.json EGOREACH_SIMXR_FRAMES=5000 \
+  EGOREACH_SIMXR_PACING=free \
   run xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/egoreach-play --xr --game self-touch \
   --db "$clinic" --patient 1 --trials 2 >"$work/xr.log" 2>&1 ||
   { cat "$work/xr.log"; fail "egoreach-play --xr"; }
