@@ -12,6 +12,8 @@
 #include <QXYSeries>
 #include <QtTest>
 
+#include <algorithm>
+
 #include <csignal>
 
 #include "admin/admin_page.h"
@@ -213,6 +215,18 @@ class TestUiKiosk : public QObject {
       last[s->name()] = static_cast<QXYSeries*>(s)->points().back().y();
     QCOMPARE(last.size(), std::size_t{3});
     QCOMPARE(last.begin()->second, 2.5);  // Agency, first by name in English
+
+    // And in the progress report, in the model and in the PDF's text.
+    const auto report =
+        testing::read_report(clinic.database(), clinic.therapist, clinic.patient_id);
+    QVERIFY(report);
+    const auto veq =
+        std::find_if(report->model.instruments.begin(), report->model.instruments.end(),
+                     [](const report::ReportInstrument& i) { return i.id == "veq"; });
+    QVERIFY(veq != report->model.instruments.end());
+    QCOMPARE(veq->history.size(), std::size_t{1});
+    QCOMPARE(veq->history.front().scores.size(), std::size_t{3});
+    QVERIFY2(report->text.contains(veq->title), qPrintable(report->text.left(3000)));
   }
 
   void the_sus_is_asked_once_per_program_after_a_week_of_sessions() {

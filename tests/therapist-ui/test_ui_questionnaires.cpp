@@ -18,6 +18,7 @@
 #include <QXYSeries>
 #include <QtTest>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <sstream>
@@ -195,6 +196,24 @@ class TestUiQuestionnaires : public QObject {
                                             QString::number(first_value)));
     QVERIFY(progress->entry_text().contains(score_name("total") + QStringLiteral(": ") +
                                             QString::number(total)));
+
+    // And in the progress report: the scale, its side and its total (under "score": the
+    // report gives a clinical scale its total), in the model and in the PDF's text.
+    const auto report =
+        testing::read_report(clinic.database(), clinic.therapist, clinic.patient_id);
+    QVERIFY(report);
+    const auto scale =
+        std::find_if(report->model.instruments.begin(), report->model.instruments.end(),
+                     [](const report::ReportInstrument& i) { return i.id == "fugl_meyer_ue"; });
+    QVERIFY(scale != report->model.instruments.end());
+    QCOMPARE(scale->side, QStringLiteral("right"));
+    QCOMPARE(scale->history.size(), std::size_t{1});
+    const auto& scores = scale->history.front().scores;
+    const auto in_report = std::find_if(scores.begin(), scores.end(),
+                                        [](const auto& s) { return s.first == "score"; });
+    QVERIFY(in_report != scores.end());
+    QCOMPARE(in_report->second, double(total));
+    QVERIFY2(report->text.contains(scale->title), qPrintable(report->text.left(3000)));
   }
 
   void every_missing_answer_is_refused_under_its_item_and_nothing_is_stored() {

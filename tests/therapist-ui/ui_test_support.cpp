@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProcess>
 #include <QSettings>
 #include <QTabWidget>
 #include <QtTest>
@@ -14,6 +15,7 @@
 #include "egoreach/db/accounts.h"
 #include "egoreach/db/demo_clinic.h"
 #include "egoreach/db/patients.h"
+#include "report/report_layout.h"
 
 namespace egoreach::ui::testing {
 
@@ -135,6 +137,37 @@ std::optional<DemoDatabase> demo_database(const QString& path, int patients,
     return std::nullopt;
   }
   return DemoDatabase{std::move(database).value(), demo.value().patient_ids};
+}
+
+std::optional<ReportRead> read_report(const db::Database& db, const db::Principal& who,
+                                      std::int64_t patient_id) {
+  report::ReportRequest request;
+  request.patient_id = patient_id;
+  request.to = QDate::currentDate();
+  request.from = request.to.addDays(-30);
+  auto model = report::gather_report(db, who, request);
+  if (!model) {
+    qWarning("%s", model.error().c_str());
+    return std::nullopt;
+  }
+  auto rendered = report::render_report_pdf(model.value());
+  if (!rendered) {
+    qWarning("%s", rendered.error().c_str());
+    return std::nullopt;
+  }
+  QTemporaryDir dir;
+  QFile pdf(dir.filePath(QStringLiteral("report.pdf")));
+  if (!pdf.open(QIODevice::WriteOnly) || pdf.write(rendered.value().pdf) < 0)
+    return std::nullopt;
+  pdf.close();
+  QProcess p;
+  p.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+          {pdf.fileName(), QStringLiteral("-")});
+  if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+    qWarning("pdftotext failed on the report (poppler-utils, scripts/install-dependencies.sh)");
+    return std::nullopt;
+  }
+  return ReportRead{std::move(model).value(), QString::fromUtf8(p.readAllStandardOutput())};
 }
 
 }  // namespace egoreach::ui::testing

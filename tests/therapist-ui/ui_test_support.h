@@ -15,6 +15,7 @@
 #include "egoreach/db/database.h"
 #include "egoreach/db/password_hasher.h"
 #include "egoreach/db/principal.h"
+#include "report/report_model.h"
 
 namespace egoreach::ui::testing {
 
@@ -54,6 +55,16 @@ std::optional<DemoDatabase> demo_database(const QString& path, int patients,
 // Every text a person can read in the visible part of `root`: labels, buttons, line edits,
 // window titles, tab and group titles, table headers and cells.
 QStringList visible_texts(QWidget* root);
+
+// The progress report of `patient_id` over the last 30 days as its staff member `who` would
+// export it: the gathered model and the text pdftotext reads in its PDF (empty text when
+// either fails, with the reason printed).
+struct ReportRead {
+  report::ReportModel model;
+  QString text;
+};
+std::optional<ReportRead> read_report(const db::Database& db, const db::Principal& who,
+                                      std::int64_t patient_id);
 
 // egoreach-play of this build.
 QString play_executable();
