@@ -8,7 +8,7 @@ packages=(
   libqt6sql6-sqlite libqt6sql6-psql libqt6opengl6-dev qt6-qpa-plugins
   libsqlite3-dev sqlite3 libglm-dev libeigen3-dev libsodium-dev libzstd-dev zlib1g-dev
   libopenxr-dev libopenxr-loader1 libopenxr-utils openxr-layer-corevalidation
-  libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth libxxf86vm-dev
+  libgl-dev libgl1-mesa-dri libglx-mesa0 libepoxy-dev mesa-utils xvfb xauth libx11-dev libxext-dev libxxf86vm-dev
   libgtest-dev libbenchmark-dev clang-format
   librsvg2-bin dpkg-dev file lintian desktop-file-utils appstream man-db
   poppler-utils fonts-dejavu-core
