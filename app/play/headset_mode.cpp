@@ -103,6 +103,7 @@ Status HeadsetMode::calibrate(const session::SessionPlan& plan) {
   if (!input)
     return Error{input.error()};
   input_ = std::move(input).value();
+  measured_ = p;
   return {};
 }
 

@@ -49,6 +49,7 @@ class HeadsetMode final : public session::PlayMode {
   games::InputSource& input() override { return *input_; }
   games::FrameClock& clock() override { return *clock_; }
   games::FramePresenter* presenter() override { return presenter_.get(); }
+  std::optional<tracking::BodyProportions> measured_body() const override { return measured_; }
   std::optional<std::string> interruption() const override;
   void finish() override;
 
@@ -66,6 +67,7 @@ class HeadsetMode final : public session::PlayMode {
   std::unique_ptr<xr::HeadsetInput> input_;
   std::unique_ptr<xr::HeadsetClock> clock_;
   std::unique_ptr<xr::HeadsetPresenter> presenter_;
+  std::optional<tracking::BodyProportions> measured_;
 };
 
 }  // namespace egoreach::play

@@ -11,6 +11,9 @@
 namespace egoreach::session {
 namespace {
 
+// Drillis & Contini's eye height standing, a fraction of the stature.
+constexpr double kEyeHeightPerStature = 0.936;
+
 std::optional<double> summary_value(const games::SessionReport& report, const std::string& name) {
   for (const calibration::NamedValue& v : report.summary) {
     if (v.name == name)
@@ -21,9 +24,26 @@ std::optional<double> summary_value(const games::SessionReport& report, const st
 
 }  // namespace
 
+db::CalibrationData calibration_body(const tracking::BodyProportions& measured) {
+  db::CalibrationData body;
+  body.shoulder_width_m = measured.shoulder_width_m;
+  body.left_arm_length_m = body.right_arm_length_m = measured.upper_arm_m + measured.forearm_m;
+  body.eye_height_m = kEyeHeightPerStature * measured.stature_m;
+  return body;
+}
+
+db::CalibrationData calibration_body(const simulation::BodyDimensions& recorded) {
+  db::CalibrationData body;
+  body.shoulder_width_m = recorded.shoulder_width_m;
+  body.left_arm_length_m = body.right_arm_length_m = recorded.upper_arm_m + recorded.forearm_m;
+  body.eye_height_m = kEyeHeightPerStature * recorded.stature_m;
+  return body;
+}
+
 Result<std::optional<StoredCalibration>> store_calibration_result(
     const db::Database& database, const db::Principal& who, std::int64_t patient_id,
     std::int64_t session_id, const games::SessionReport& report,
+    const std::optional<db::CalibrationData>& measured_body,
     const db::CalibrationData& body_if_uncalibrated) {
   StoredCalibration stored;
   bool found = false;
@@ -65,7 +85,9 @@ Result<std::optional<StoredCalibration>> store_calibration_result(
   auto previous = calibrations.latest(who, patient_id);
   if (!previous)
     return Error{previous.error()};
-  db::CalibrationData data = previous.value() ? previous.value()->data : body_if_uncalibrated;
+  db::CalibrationData data = measured_body      ? *measured_body
+                             : previous.value() ? previous.value()->data
+                                                : body_if_uncalibrated;
   data.patient_id = patient_id;
   data.jnd_db = stored.jnd_db;
   data.jnd_censoring = stored.censoring;

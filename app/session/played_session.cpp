@@ -154,14 +154,12 @@ Result<SessionResult> run_session(const db::Database& database, const db::Princi
   }
   mode.finish();
   if (options.game == "calibration") {
-    // The body the session played (measured, or Drillis & Contini's ratios of the height);
-    // the eye height in their proportion of the stature.
-    db::CalibrationData body;
-    body.shoulder_width_m = p.body.shoulder_width_m;
-    body.left_arm_length_m = body.right_arm_length_m = p.body.upper_arm_m + p.body.forearm_m;
-    body.eye_height_m = 0.936 * p.body.stature_m;
+    // The body the session played: measured for it by the mode, or the record's.
+    std::optional<db::CalibrationData> measured;
+    if (const std::optional<tracking::BodyProportions> proportions = mode.measured_body())
+      measured = calibration_body(*proportions);
     auto stored = store_calibration_result(database, who, options.patient_id, result.session_id,
-                                           result.report, body);
+                                           result.report, measured, calibration_body(p.body));
     if (!stored)
       return Error{stored.error()};
     result.calibration = stored.value();  // empty after familiarisation only

@@ -26,6 +26,7 @@
 
 #include "egoreach/core/body/body_model.h"
 #include "egoreach/core/instruments/instrument.h"
+#include "egoreach/core/tracking/headset_calibration.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/principal.h"
 #include "framework/frame_clock.h"
@@ -79,6 +80,9 @@ class PlayMode {
   virtual games::InputSource& input() = 0;
   virtual games::FrameClock& clock() = 0;
   virtual games::FramePresenter* presenter() { return nullptr; }
+  // After prepare(): the patient's proportions when the mode measured them for this session
+  // (the in-headset calibration); a calibration session stores them with its JND.
+  virtual std::optional<tracking::BodyProportions> measured_body() const { return std::nullopt; }
   // Why the mode stopped the session before it completed (the runtime ended it, the window
   // was closed); empty when it did not.
   virtual std::optional<std::string> interruption() const { return std::nullopt; }

@@ -17,7 +17,9 @@
 // those of the published rule recomputed here from the scripted answers; the dumped eye images show
 // the panel with its text where it projects; a session that ends during the questionnaire keeps its
 // trials and stores no response; an unknown id, a clinical scale or a headless session's
-// questionnaire is refused with nothing written.
+// questionnaire is refused with nothing written. A patient whose left arm is affected plays
+// with the left hand (the runtime learns it from the application's scenes), and a
+// calibration session stores the body the headset measured, not the record's.
 #include <QtTest>
 
 #include <QImage>
@@ -37,6 +39,7 @@
 #include <glm/vec3.hpp>
 
 #include "egoreach/core/tracking/grip_offset.h"
+#include "egoreach/db/calibrations.h"
 #include "egoreach/db/database.h"
 #include "egoreach/db/questionnaires.h"
 #include "egoreach/db/sessions.h"
@@ -194,18 +197,23 @@ class TestPlayModes : public QObject {
   void calibration_measures_how_the_controllers_are_held();
   void restless_patient_fails_the_calibration_and_writes_nothing();
   void hand_tracking_alone_is_calibrated_and_plays();
+  void left_arm_affected_plays_with_the_left_hand();
+  void calibration_session_stores_the_body_measured_in_the_headset();
 
  private:
   static Run play(const QStringList& args, const QProcessEnvironment& env, int timeout_ms = 180000);
   QStringList session_args(const QString& game, int trials, int seed = 3) const;
+  // The same for another patient of the test database.
+  QStringList session_args(std::int64_t patient, const QString& game, int trials) const;
   QProcessEnvironment simulated_runtime(const QString& validation_file = {}) const;
   // The same without a display: a headless session, nothing rendered (the calibration's
   // measurements need no pixels, and its frames then cost little).
   QProcessEnvironment headless_runtime() const;
-  std::vector<db::Session> sessions() const;
+  std::vector<db::Session> sessions(std::optional<std::int64_t> patient = std::nullopt) const;
   std::vector<db::QuestionnaireResponse> responses() const;
   // The latest session completed with `trials` trials, each a success with its metrics.
-  void verify_reached_with_metrics(int trials) const;
+  void verify_reached_with_metrics(int trials,
+                                   std::optional<std::int64_t> patient = std::nullopt) const;
   std::string db_path() const {
     return dir_.filePath(QStringLiteral("clinic.sqlite")).toStdString();
   }
@@ -239,6 +247,13 @@ QStringList TestPlayModes::session_args(const QString& game, int trials, int see
           QStringLiteral("--seed"),    QString::number(seed)};
 }
 
+QStringList TestPlayModes::session_args(std::int64_t patient, const QString& game,
+                                        int trials) const {
+  QStringList args = session_args(game, trials);
+  args[args.indexOf(QStringLiteral("--patient")) + 1] = QString::number(patient);
+  return args;
+}
+
 QProcessEnvironment TestPlayModes::simulated_runtime(const QString& validation_file) const {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
 #ifdef EGOREACH_XR_RUNTIME_MANIFEST
@@ -262,12 +277,12 @@ QProcessEnvironment TestPlayModes::headless_runtime() const {
   return env;
 }
 
-std::vector<db::Session> TestPlayModes::sessions() const {
+std::vector<db::Session> TestPlayModes::sessions(std::optional<std::int64_t> patient) const {
   auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
   if (!database)
     return {};
   auto list = db::SessionRepository(database.value())
-                  .list_for_patient(db::Principal::local_operator(), patient_);
+                  .list_for_patient(db::Principal::local_operator(), patient.value_or(patient_));
   return list ? list.value() : std::vector<db::Session>{};
 }
 
@@ -939,8 +954,85 @@ void TestPlayModes::hand_tracking_alone_is_calibrated_and_plays() {
   verify_reached_with_metrics(trials);
 }
 
-void TestPlayModes::verify_reached_with_metrics(int trials) const {
-  const std::vector<db::Session> all = sessions();
+void TestPlayModes::left_arm_affected_plays_with_the_left_hand() {
+  SKIP_WITHOUT_RUNTIME();
+  // Nothing tells the runtime which hand plays but the application's scenes: the scripted
+  // patient takes the hand they name, though the calibration came first.
+  std::int64_t patient = 0;
+  {
+    auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+    QVERIFY(database.ok());
+    auto id = test::create_played_patient(database.value(), "X002", "left");
+    QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
+    patient = id.value();
+  }
+  const QString haptics = dir_.filePath(QStringLiteral("haptics-left.log"));
+  QProcessEnvironment env = headless_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_HAPTICS_LOG"), haptics);
+  const int trials = 2;
+  const Run r = play(session_args(patient, QStringLiteral("reaching"), trials) +
+                         QStringList{QStringLiteral("--xr")},
+                     env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  verify_reached_with_metrics(trials, patient);
+  // Every target reached pulses the left controller.
+  QFile pulses(haptics);
+  QVERIFY(pulses.open(QIODevice::ReadOnly));
+  const QStringList applied =
+      QString::fromUtf8(pulses.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+  QVERIFY(applied.size() >= trials);
+  for (const QString& line : applied)
+    QVERIFY2(line.contains(QStringLiteral(" target_reached /user/hand/left ")), qPrintable(line));
+}
+
+void TestPlayModes::calibration_session_stores_the_body_measured_in_the_headset() {
+  SKIP_WITHOUT_RUNTIME();
+  // The record says 1.7 m; the patient in the headset is the default humanoid at 1.9 m.
+  std::int64_t patient = 0;
+  {
+    auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+    QVERIFY(database.ok());
+    auto id = test::create_played_patient(database.value(), "X003");
+    QVERIFY2(id.ok(), id.ok() ? "" : id.error().c_str());
+    patient = id.value();
+  }
+  constexpr double kHeightM = 1.9;
+  QProcessEnvironment env = headless_runtime();
+  env.insert(QStringLiteral("EGOREACH_SIMXR_PATIENT_HEIGHT_M"), QString::number(kHeightM));
+  // Past the familiarisation trials, so that the staircase has answers and a JND is stored.
+  const Run r = play(session_args(patient, QStringLiteral("calibration"), 12) +
+                         QStringList{QStringLiteral("--xr")},
+                     env);
+  QVERIFY2(r.code == 0, qPrintable(r.err.right(3000)));
+  QVERIFY2(r.out.contains(QStringLiteral("stored calibration ")), qPrintable(r.out));
+  auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));
+  QVERIFY(database.ok());
+  auto latest =
+      db::CalibrationRepository(database.value()).latest(db::Principal::local_operator(), patient);
+  QVERIFY(latest.ok() && latest.value().has_value());
+  const db::CalibrationData& stored = latest.value()->data;
+  QVERIFY(stored.jnd_db.has_value());
+  // The humanoid's Drillis & Contini fractions of its height: shoulder joints 0.259 apart,
+  // shoulder to wrist 0.332, eyes standing 0.936; measured within 1.5 cm a length (the palm
+  // on the shoulder), the stature within 1.5 cm over 0.332. The record's body would be 5 cm
+  // narrower and 7 cm shorter in the arm.
+  const auto near = [](double value, double expected, double within) {
+    return std::abs(value - expected) < within;
+  };
+  const QString got = QStringLiteral("width %1, arms %2 %3, eyes %4")
+                          .arg(stored.shoulder_width_m)
+                          .arg(stored.left_arm_length_m)
+                          .arg(stored.right_arm_length_m)
+                          .arg(stored.eye_height_m);
+  QVERIFY2(near(stored.shoulder_width_m, 0.259 * kHeightM, 0.015), qPrintable(got));
+  QVERIFY2(near(stored.left_arm_length_m, 0.332 * kHeightM, 0.015), qPrintable(got));
+  QVERIFY2(near(stored.right_arm_length_m, 0.332 * kHeightM, 0.015), qPrintable(got));
+  QVERIFY2(near(stored.eye_height_m, 0.936 * kHeightM, 0.936 * 0.015 / 0.332), qPrintable(got));
+}
+
+void TestPlayModes::verify_reached_with_metrics(int trials,
+                                                std::optional<std::int64_t> patient) const {
+  const std::vector<db::Session> all = sessions(patient);
   QVERIFY(!all.empty());
   QCOMPARE(all.back().status, db::SessionStatus::kCompleted);
   auto database = db::Database::open(db::DatabaseLocation::sqlite(db_path()));

@@ -477,7 +477,9 @@ void TestPlaySession::stop_mid_session(const QString& mode, const QProcessEnviro
     QCOMPARE(lines[0].value("session").toInteger(), id);
     QCOMPARE(lines[0].value("status").toString(), QStringLiteral("calibrated"));
     QCOMPARE(lines[0].value("attempts").toInt(), 1);
-    QVERIFY(lines[0].value("stature_m").toDouble() > 1.0);
+    // The simulated runtime's scripted patient is 1.70 m tall.
+    QVERIFY2(std::abs(lines[0].value("stature_m").toDouble() - 1.70) < 0.03,
+             qPrintable(QJsonDocument(lines[0]).toJson(QJsonDocument::Compact)));
     const QJsonObject wrist = lines[0]["grips"]["right"]["wrist_in_grip_m"].toObject();
     QVERIFY2(std::abs(wrist["x"].toDouble() - 0.025) < 0.001 &&
                  std::abs(wrist["y"].toDouble() - 0.06) < 0.001 &&

@@ -16,8 +16,8 @@ namespace egoreach::tracking {
 namespace {
 
 // Drillis & Contini's fractions of the stature (default_humanoid.h).
-constexpr float kUpperArmShare = 0.186f / (0.186f + 0.146f);
-constexpr float kWristSpanPerStature = 1.0f - 2.0f * 0.108f;
+constexpr float kArmPerStature = 0.186f + 0.146f;  // shoulder to wrist
+constexpr float kUpperArmShare = 0.186f / kArmPerStature;
 constexpr float kShoulderHeight = 0.818f;  // the upper-arm joint, standing
 constexpr float kHipHeight = 0.53f;
 constexpr float kChestAboveHips = 0.18f;
@@ -158,7 +158,6 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
   BodyProportions proportions;
   proportions.eye_height_m = eye_height_m;
   proportions.shoulder_width_m = shoulder_width_m;
-  proportions.stature_m = span_m / kWristSpanPerStature;
   for (const int side : {kLeft, kRight}) {
     proportions.measured_arm_m[side] = glm::distance(shoulder_m[side], wrist_m[side]);
   }
@@ -166,6 +165,7 @@ Result<HeadsetCalibration> calibrate_in_headset(const CalibrationSamples& sample
       std::max(proportions.measured_arm_m[kLeft], proportions.measured_arm_m[kRight]);
   if (!(arm_m >= 0.35f && arm_m <= 1.0f))
     return posture_error("arms out", "the arms are " + format_m(arm_m) + " long, not 0.35 to 1 m");
+  proportions.stature_m = arm_m / kArmPerStature;
   proportions.upper_arm_m = kUpperArmShare * arm_m;
   proportions.forearm_m = arm_m - proportions.upper_arm_m;
 

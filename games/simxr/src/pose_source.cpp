@@ -222,8 +222,10 @@ class ScriptedPatient final : public PoseSource {
 
   void observe(const PatientScene& scene) override {
     latest_s_ = std::max(latest_s_, scene.time_s);
-    if (scene.hand && *scene.hand != hand_ && history_.size() <= 1)
-      (void)build(*scene.hand);  // the application names the playing hand before it plays
+    // The application names the playing hand in every scene, from the in-headset calibration
+    // on: the patient is rebuilt to reach with it (same body, same calibration schedule).
+    if (scene.hand && *scene.hand != hand_)
+      (void)build(*scene.hand);
     games::Scene seen;
     if (scene.target_active) {
       games::SceneTarget target;

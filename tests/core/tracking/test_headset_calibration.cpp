@@ -190,7 +190,12 @@ void TestHeadsetCalibration::synthetic_patients_are_measured() {
     QVERIFY(std::abs(m.upper_arm_m + m.forearm_m -
                      std::max(m.measured_arm_m[0], m.measured_arm_m[1])) < 1e-6f);
     QVERIFY(std::abs(m.upper_arm_m / (m.upper_arm_m + m.forearm_m) - 0.186f / 0.332f) < 1e-5f);
-    QVERIFY(std::abs(m.stature_m - span_m / 0.784f) < 0.01f);
+    // The stature is the humanoid's own, though its wrist span is 0.923 of it, not the 0.784
+    // a span equal to the stature implies: within the arm's 1.5 cm over 0.332.
+    QVERIFY2(std::abs(m.stature_m - h) < 0.015f / 0.332f,
+             qPrintable(at + QString("stature %1").arg(m.stature_m)));
+    QVERIFY2(std::abs(span_m - 0.923f * h) < 0.01f,
+             qPrintable(at + QString("span %1").arg(span_m)));
   }
 }
 
@@ -345,6 +350,10 @@ void check_recording_calibration(const BvhMotion& motion, const BodyModel& body,
       double(m.eye_height_m));
   QVERIFY(std::abs(m.shoulder_width_m - glm::distance(left_m, right_m)) < 0.01f);
   QVERIFY(std::abs(std::max(m.measured_arm_m[0], m.measured_arm_m[1]) - arm_m) < 0.03f);
+  // The subject is 1.71 m tall (the rig's head end site above its soles), its arm 0.315 of
+  // that rather than Drillis & Contini's 0.332, and held 2 cm short: the estimate is low by
+  // 8 %, within 10 %.
+  QVERIFY2(std::abs(m.stature_m - 1.71f) < 0.171f, qPrintable(QString::number(m.stature_m)));
 
   // The whole recording rebuilt on the calibrated skeleton, compared joint by joint.
   auto solver = UpperBodySolver::create(c.skeleton, c.calibration_pose, c.mounts);

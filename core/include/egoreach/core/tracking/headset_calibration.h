@@ -31,9 +31,12 @@
 //   measures short, and the bones are the same length on both sides, so both arms take the
 //   longer one; split between upper arm and forearm in Drillis & Contini's ratio
 //   (0.186 : 0.146);
-// - stature: the span between the wrists is 0.784 of it (the arm span equals the stature
-//   and each hand is 0.108 of it), which scales what the headset cannot see (the spine
-//   below the shoulders, the legs) from the default humanoid.
+// - stature: the longer arm, shoulder to wrist, is 0.332 of it (Drillis & Contini's upper
+//   arm and forearm, as the default humanoid has them), which scales what the headset cannot
+//   see (the spine below the shoulders, the hands' length, the legs). Not the span between
+//   the wrists: it adds the shoulder width, a share of the stature that varies more (the
+//   default humanoid's 0.259 between its upper-arm joints, against the 0.12 that an arm span
+//   equal to the stature would leave, read it 18 % tall).
 // The eyes' offset is HeadsetGeometry's.
 // A held posture's samples are summarised by their median positions and mean orientations,
 // so a few frames of jitter or a glance aside do not count.

@@ -48,8 +48,9 @@ typedef struct XrSimulatedPatientSceneEGOREACH {
   const void* XR_MAY_ALIAS next;
   XrSpace space; /* the space of every position below (a reference or action space) */
   XrTime time;   /* when the scene is shown: the frame's predicted display time */
-  /* The hand that plays: /user/hand/left or /user/hand/right; XR_NULL_PATH keeps the
-   * runtime's (EGOREACH_SIMXR_HAND, right by default). */
+  /* The hand that plays: /user/hand/left or /user/hand/right (the patient switches to it
+   * when it changes); XR_NULL_PATH keeps the runtime's (EGOREACH_SIMXR_HAND, right by
+   * default). */
   XrPath reachingHand;
   XrBool32 targetActive;     /* a target waits to be reached */
   uint32_t targetSerial;     /* incremented each time a target becomes active (a go signal,
