@@ -22,22 +22,24 @@ std::optional<double> summary_value(const games::SessionReport& report, const st
   return std::nullopt;
 }
 
+// Both arms the same bones (the skeleton's); the eye height standing, from the stature.
+db::CalibrationData body_of(double shoulder_width_m, double arm_m, double stature_m) {
+  db::CalibrationData body;
+  body.shoulder_width_m = shoulder_width_m;
+  body.left_arm_length_m = body.right_arm_length_m = arm_m;
+  body.eye_height_m = kEyeHeightPerStature * stature_m;
+  return body;
+}
 }  // namespace
 
 db::CalibrationData calibration_body(const tracking::BodyProportions& measured) {
-  db::CalibrationData body;
-  body.shoulder_width_m = measured.shoulder_width_m;
-  body.left_arm_length_m = body.right_arm_length_m = measured.upper_arm_m + measured.forearm_m;
-  body.eye_height_m = kEyeHeightPerStature * measured.stature_m;
-  return body;
+  return body_of(measured.shoulder_width_m, measured.upper_arm_m + measured.forearm_m,
+                 measured.stature_m);
 }
 
 db::CalibrationData calibration_body(const simulation::BodyDimensions& recorded) {
-  db::CalibrationData body;
-  body.shoulder_width_m = recorded.shoulder_width_m;
-  body.left_arm_length_m = body.right_arm_length_m = recorded.upper_arm_m + recorded.forearm_m;
-  body.eye_height_m = kEyeHeightPerStature * recorded.stature_m;
-  return body;
+  return body_of(recorded.shoulder_width_m, recorded.upper_arm_m + recorded.forearm_m,
+                 recorded.stature_m);
 }
 
 Result<std::optional<StoredCalibration>> store_calibration_result(
