@@ -21,6 +21,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(EgoReachWarnings)
+include(EgoReachHardening)
 
 option(EGOREACH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(EGOREACH_BUILD_TESTS "Build the tests and benchmarks" ON)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Debian package as a user gets it: `cpack -G DEB` in the build folder, lintian without
-# errors, the desktop entry and the AppStream metainfo valid, every run-time dependency
+# errors nor any hardening tag (even informational), the desktop entry and the AppStream metainfo valid, every run-time dependency
 # declared, no RPATH; then `apt-get install ./egoreach_*.deb`, the installed programs run
 # from /usr (a demonstration clinic, its check, a headless session, a session on the
 # installed simulated OpenXR runtime, a dashboard screenshot), and `apt-get purge` leaves
@@ -52,8 +52,10 @@ done
 grep -q libqt6sql6-psql <<<"$(dpkg-deb -f "$deb" Recommends)" || fail "Recommends lacks libqt6sql6-psql"
 
 step "lintian"
-lintian --fail-on error --allow-root "$deb" | tee "$work/lintian.log" || fail "lintian reports errors"
+lintian --fail-on error --display-info --allow-root "$deb" | tee "$work/lintian.log" ||
+  fail "lintian reports errors"
 grep -q '^E:' "$work/lintian.log" && fail "lintian reports errors"
+grep ' hardening-' "$work/lintian.log" && fail "binaries built without Debian's hardening"
 
 step "contents: desktop entry, metainfo, icons, man pages, no RPATH"
 dpkg-deb -x "$deb" "$work/root"

@@ -269,8 +269,11 @@ Status AtomicReplacement::commit() {
   if (::fsync(fd_) != 0)
     return fail(system_error(errno));
   // The owner first: changing it clears set-id bits, and the mode is set after it.
-  if (keep_owner_ && ::fchown(fd_, owner_, group_) != 0)
-    (void)::fchown(fd_, static_cast<uid_t>(-1), group_);
+  if (keep_owner_ && ::fchown(fd_, owner_, group_) != 0 &&
+      ::fchown(fd_, static_cast<uid_t>(-1), group_) != 0) {
+    // Neither the owner nor the group may be kept (this process may not give files away):
+    // the new file is this process's, with the original's mode.
+  }
   if (::fchmod(fd_, mode_) != 0)
     return fail(system_error(errno));
   if (::close(std::exchange(fd_, -1)) != 0)
