@@ -187,10 +187,13 @@ void print_session_summary(std::FILE* out, const SessionResult& result) {
   }
   if (result.calibration) {
     const calibration::Censoring censoring = result.calibration->censoring;
-    std::fprintf(out, "stored calibration %lld: jnd %.3g dB (x%.2f) se %.2g dB%s%s\n",
+    // A fit the answers cannot bound on both sides has no standard error (not finite).
+    char se[32] = "se not estimated";
+    if (std::isfinite(result.calibration->se_db))
+      std::snprintf(se, sizeof se, "se %.2g dB", result.calibration->se_db);
+    std::fprintf(out, "stored calibration %lld: jnd %.3g dB (x%.2f) %s%s%s\n",
                  static_cast<long long>(result.calibration->calibration_id),
-                 result.calibration->jnd_db, std::pow(10.0, result.calibration->jnd_db / 10.0),
-                 result.calibration->se_db,
+                 result.calibration->jnd_db, std::pow(10.0, result.calibration->jnd_db / 10.0), se,
                  censoring == calibration::Censoring::none ? "" : " censored ",
                  calibration::to_string(censoring));
   }

@@ -1,7 +1,9 @@
 // A calibration session played by a simulated patient stores the patient's threshold: a
 // staircase run holding every presented level and answer, and a calibration row with the
 // JND, which the next session's JND-relative gain policy then uses; a patient who notices
-// no amplification at all gets a JND stored as a bound, flagged, used conservatively.
+// no amplification at all gets a JND stored as a bound, flagged, used conservatively. The
+// summary line gives the JND's standard error, or says it was not estimated (a short
+// session's fit only bounds the JND), never a non-finite number.
 #include <QtTest>
 
 #include <algorithm>
@@ -26,6 +28,7 @@ class TestCliCalibrationSession : public QObject {
  private slots:
   void calibration_is_stored_and_drives_the_next_gain();
   void unnoticed_amplification_is_stored_as_a_bound();
+  void short_session_reports_no_standard_error_as_such();
 };
 
 namespace {
@@ -105,7 +108,9 @@ void TestCliCalibrationSession::calibration_is_stored_and_drives_the_next_gain()
   const auto [code, out] = cli({"simulate-session", "--db", path, "--patient", patient, "--game",
                                 "calibration", "--trials", "40", "--seed", "5"});
   QVERIFY2(code == 0, qPrintable(out));
-  QVERIFY2(out.contains("stored calibration"), qPrintable(out));
+  QVERIFY2(out.contains(QRegularExpression("stored calibration \\d+: jnd [-0-9.]+ dB "
+                                           "\\(x[0-9.]+\\) se [0-9.e-]+ dB\n")),
+           qPrintable(out));
 
   auto database = db::Database::open(db::DatabaseLocation::sqlite(path.toStdString()));
   QVERIFY(database.ok());
@@ -173,6 +178,31 @@ void TestCliCalibrationSession::unnoticed_amplification_is_stored_as_a_bound() {
   const double gain = next_session_gain(path, patient_id, 4);
   QVERIFY2(gain > 0.0 && gain <= 0.8 * run.jnd_db + 1e-9,
            qPrintable(QString("gain %1 dB, bound %2 dB").arg(gain).arg(run.jnd_db)));
+}
+
+void TestCliCalibrationSession::short_session_reports_no_standard_error_as_such() {
+  // Five staircase trials after the three of familiarisation: too few for the fit to locate
+  // the JND, which it reports as a bound without a standard error.
+  QTemporaryDir dir;
+  const QString path = dir.filePath("clinic.sqlite");
+  const std::int64_t patient_id = create_patient(path, "C003");
+  QVERIFY(patient_id > 0);
+  int not_estimated = 0;
+  for (const char* seed : {"3", "4", "5"}) {
+    const auto [code, out] =
+        cli({"simulate-session", "--db", path, "--patient", QString::number(patient_id), "--game",
+             "calibration", "--trials", "8", "--seed", seed});
+    QVERIFY2(code == 0, qPrintable(out));
+    const QRegularExpressionMatch line = QRegularExpression("stored calibration [^\n]*").match(out);
+    QVERIFY2(line.hasMatch(), qPrintable(out));
+    QVERIFY2(!line.captured().contains("nan") && !line.captured().contains("inf"),
+             qPrintable(line.captured()));
+    not_estimated += line.captured().contains(QRegularExpression(
+                         ": jnd [-0-9.]+ dB \\(x[0-9.]+\\) se not estimated censored "))
+                         ? 1
+                         : 0;
+  }
+  QVERIFY(not_estimated > 0);
 }
 
 QTEST_GUILESS_MAIN(TestCliCalibrationSession)
