@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The Debian package as a user gets it: `cpack -G DEB` in the build folder, lintian without
-# errors nor any hardening tag (even informational), the desktop entry and the AppStream metainfo valid, every run-time dependency
-# declared, no RPATH; then `apt-get install ./egoreach_*.deb`, the installed programs run
-# from /usr (a demonstration clinic, its check, a headless session, a session on the
-# installed simulated OpenXR runtime, a dashboard screenshot), and `apt-get purge` leaves
-# nothing of it. A package left installed by an earlier failed run is removed first.
+# errors nor any hardening tag (even informational), the desktop entry and the AppStream
+# metainfo valid, every run-time dependency declared, no RPATH; then `apt-get install
+# ./egoreach_*.deb`, the installed programs run from /usr (a demonstration clinic, its check,
+# a headless session, a session on the installed simulated OpenXR runtime, a dashboard
+# screenshot), and `apt-get purge` leaves nothing of it. A package left installed by an
+# earlier failed run is removed first.
 # Usage: test_debian_package.sh BUILD_DIR CPACK VERSION
 set -euo pipefail
 build="$1" cpack="$2" version="$3"
